@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.25)
+project(vigil VERSION 0.1.0 LANGUAGES CXX)
+
+# vigil: heterogeneous autonomous agents monitoring an area (see README.md).
+# One CMake target per module; dependencies point down only:
+#   vigil_core  <- vigil_sim <- services (vigil_convert, vigil_dds, executables) <- tools (vigil)
+#   vigil_proto / vigil_idl are generated from idl/ and are never linked by vigil_core.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+option(VIGIL_BUILD_TESTS "Build the test suite" ON)
+option(VIGIL_BUILD_BENCHMARKS "Build the Google Benchmark executables" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(NLopt REQUIRED)
+find_package(Protobuf REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(Threads REQUIRED)
+
+# Warnings for vigil's own targets (generated code is compiled without them).
+function(vigil_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
+                                           -Wold-style-cast -Wnull-dereference -Wno-missing-field-initializers)
+endfunction()
+
+# Every vigil target includes headers relative to the repository root, e.g. "core/common/stop_condition.h".
+set(VIGIL_SOURCE_ROOT "${CMAKE_CURRENT_SOURCE_DIR}")
+
+# Build revision, stamped into recordings and manifests.
+execute_process(COMMAND git describe --always --dirty --abbrev=12
+                WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}"
+                OUTPUT_VARIABLE VIGIL_BUILD_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT VIGIL_BUILD_REVISION)
+  set(VIGIL_BUILD_REVISION "unknown")
+endif()
+
+add_subdirectory(core)
+add_subdirectory(idl)
+add_subdirectory(sim)
+add_subdirectory(services)
+add_subdirectory(tools)
+if(VIGIL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

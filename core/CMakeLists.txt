@@ -1,0 +1,7 @@
+# vigil_core: the seed's models and algorithms. Plain C++ with Eigen and NLopt only:
+# no DDS, no Protobuf, no I/O. tests/CMakeLists.txt fails the configure step if this ever changes.
+file(GLOB_RECURSE VIGIL_CORE_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cc")
+add_library(vigil_core STATIC ${VIGIL_CORE_SOURCES})
+target_include_directories(vigil_core PUBLIC "${VIGIL_SOURCE_ROOT}")
+target_link_libraries(vigil_core PUBLIC Eigen3::Eigen NLopt::nlopt Threads::Threads)
+vigil_warnings(vigil_core)

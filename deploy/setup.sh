@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package vigil needs to build, test and run. Safe to run twice:
+# packages already installed are skipped, and nothing is downloaded when all are present.
+#   usage: deploy/setup.sh            (as root, or with sudo available)
+set -euo pipefail
+
+PACKAGES=(
+  build-essential cmake ninja-build ccache git pkg-config
+  libeigen3-dev libnlopt-cxx-dev
+  libprotobuf-dev protobuf-compiler
+  libfastrtps-dev fastddsgen fastdds-tools
+  libspdlog-dev nlohmann-json3-dev
+  coinor-libclp-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  gnuplot-nox
+  python3 python3-protobuf
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#PACKAGES[@]} packages are installed"
+  exit 0
+fi
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then
+  if command -v sudo >/dev/null 2>&1; then SUDO="sudo"; else
+    echo "setup: need root (or sudo) to install: ${missing[*]}" >&2; exit 1
+  fi
+fi
+
+echo "setup: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq || { echo "setup: apt-get update failed (no network to Debian's mirrors?)" >&2; exit 1; }
+if ! $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"; then
+  for p in "${missing[@]}"; do
+    if ! apt-cache show "$p" >/dev/null 2>&1; then
+      echo "setup: package '$p' is not available from the configured Debian sources" >&2
+    fi
+  done
+  echo "setup: apt-get install failed for: ${missing[*]}" >&2
+  exit 1
+fi
+echo "setup: done"

@@ -1,0 +1,32 @@
+#pragma once
+/// \file
+/// Reading and writing Protobuf messages as JSON files (Protobuf's JSON mapping).
+///
+/// Reading is strict: unknown fields, wrong types and malformed JSON are InputErrors that name the
+/// file and, where Protobuf reports it, the field path. Writing is atomic (temporary file, then
+/// rename), so a failed or interrupted write never leaves a half-written file.
+
+#include <string>
+
+#include <google/protobuf/message.h>
+
+namespace vigil::io {
+
+/// Reads the whole file; throws InputError(path, "", "cannot read: ...") if it cannot.
+std::string ReadFile(const std::string& path);
+
+/// Parses `json` into `msg` (cleared first). `source` names the input in errors.
+/// Throws InputError naming the field when Protobuf reports one.
+void ParseJsonMessage(const std::string& json, const std::string& source,
+                      google::protobuf::Message* msg);
+
+/// ReadFile + ParseJsonMessage.
+void LoadJsonMessage(const std::string& path, google::protobuf::Message* msg);
+
+/// The message as pretty JSON (field names as in the .proto, default values included).
+std::string ToJson(const google::protobuf::Message& msg);
+
+/// Writes `contents` to `path` atomically; throws std::runtime_error naming the path on failure.
+void WriteFileAtomic(const std::string& path, const std::string& contents);
+
+}  // namespace vigil::io

@@ -1,0 +1,74 @@
+# Tests: every directory tests/<area>/ with *_test.cc files becomes one GoogleTest executable
+# `vigil_test_<area>`, each test registered with ctest (label = area). tests/bench/*.cc become the
+# Google Benchmark executable `vigil_bench` (not run by ctest: speed is measured, not asserted).
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# The core stays pure: fail the configure step if vigil_core links transport or serialisation.
+get_target_property(_core_libs vigil_core LINK_LIBRARIES)
+foreach(lib ${_core_libs})
+  if(lib MATCHES "fastrtps|fastcdr|fastdds|protobuf|spdlog|vigil_proto|vigil_idl|vigil_convert")
+    message(FATAL_ERROR "vigil_core must not link ${lib}: core/ is plain C++ with Eigen/NLopt")
+  endif()
+endforeach()
+add_test(NAME core_has_no_transport_includes
+         COMMAND ${CMAKE_COMMAND} -DCORE_DIR=${VIGIL_SOURCE_ROOT}/core
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_core_purity.cmake)
+set_tests_properties(core_has_no_transport_includes PROPERTIES LABELS "common")
+
+# Helpers shared by the test executables (scenario paths, temp dirs, running `vigil`).
+file(GLOB VIGIL_TEST_SUPPORT_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/support/*.cc")
+add_library(vigil_test_support STATIC ${VIGIL_TEST_SUPPORT_SOURCES})
+target_link_libraries(vigil_test_support PUBLIC vigil_tools_common GTest::gtest)
+target_compile_definitions(vigil_test_support PUBLIC
+  VIGIL_SOURCE_DIR="${VIGIL_SOURCE_ROOT}"
+  VIGIL_BINARY_DIR="${CMAKE_BINARY_DIR}"
+  VIGIL_CLI="$<TARGET_FILE:vigil>")
+vigil_warnings(vigil_test_support)
+
+file(GLOB _areas LIST_DIRECTORIES true CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*")
+foreach(dir ${_areas})
+  if(NOT IS_DIRECTORY "${dir}")
+    continue()
+  endif()
+  get_filename_component(area "${dir}" NAME)
+  if(area STREQUAL "bench" OR area STREQUAL "support" OR area STREQUAL "fuzz")
+    continue()
+  endif()
+  file(GLOB _srcs CONFIGURE_DEPENDS "${dir}/*_test.cc")
+  if(NOT _srcs)
+    continue()
+  endif()
+  set(exe vigil_test_${area})
+  add_executable(${exe} ${_srcs})
+  target_link_libraries(${exe} PRIVATE vigil_test_support GTest::gtest_main)
+  if(TARGET vigil_dds)
+    target_link_libraries(${exe} PRIVATE vigil_dds)
+  endif()
+  add_dependencies(${exe} vigil)
+  vigil_warnings(${exe})
+  gtest_discover_tests(${exe} PROPERTIES LABELS ${area} DISCOVERY_TIMEOUT 60)
+endforeach()
+
+if(VIGIL_BUILD_BENCHMARKS)
+  file(GLOB _bench_srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cc")
+  if(_bench_srcs)
+    find_package(benchmark REQUIRED)
+    add_executable(vigil_bench ${_bench_srcs})
+    target_link_libraries(vigil_bench PRIVATE vigil_tools_common benchmark::benchmark_main)
+    vigil_warnings(vigil_bench)
+  endif()
+endif()
+
+# Fuzz targets (tests/fuzz/*_fuzz.cc) are built as plain executables that replay a seeded
+# corpus of mutated inputs; with clang and -DVIGIL_LIBFUZZER=ON they link libFuzzer instead.
+file(GLOB _fuzz_srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/fuzz/*_fuzz.cc")
+foreach(src ${_fuzz_srcs})
+  get_filename_component(name "${src}" NAME_WE)
+  add_executable(${name} ${src} "${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_driver.cc")
+  target_link_libraries(${name} PRIVATE vigil_tools_common)
+  vigil_warnings(${name})
+  add_test(NAME ${name} COMMAND ${name} --iterations 20000 --seed 1
+           WORKING_DIRECTORY "${VIGIL_SOURCE_ROOT}")
+  set_tests_properties(${name} PROPERTIES LABELS fuzz)
+endforeach()

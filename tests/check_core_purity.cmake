@@ -1,0 +1,13 @@
+# Fails when any file under core/ includes a transport, serialisation or logging header.
+file(GLOB_RECURSE files "${CORE_DIR}/*.h" "${CORE_DIR}/*.cc")
+set(bad "")
+foreach(f ${files})
+  file(STRINGS "${f}" lines REGEX "#include *[<\"](fastdds|fastrtps|fastcdr|google/protobuf|spdlog|nlohmann|fstream|iostream)")
+  if(lines)
+    list(APPEND bad "${f}: ${lines}")
+  endif()
+endforeach()
+if(bad)
+  message(FATAL_ERROR "core/ must stay pure (no DDS, Protobuf, logging or file I/O):\n${bad}")
+endif()
+message(STATUS "core/ is pure: ${CMAKE_MATCH_COUNT}")

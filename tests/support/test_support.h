@@ -1,0 +1,43 @@
+#pragma once
+/// \file
+/// Helpers for tests: paths into the source tree, scratch directories and running the real
+/// `vigil` executable (tests of commands run the binary a user runs, not a copy of its logic).
+
+#include <string>
+#include <vector>
+
+namespace vigil::test {
+
+/// Absolute path of `relative` inside the source tree, e.g. SourcePath("sim/scenarios/x.json").
+std::string SourcePath(const std::string& relative);
+
+/// A fresh directory under the build tree, removed when the object dies.
+class ScratchDir {
+ public:
+  explicit ScratchDir(const std::string& tag = "t");
+  ~ScratchDir();
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+  const std::string& path() const { return path_; }
+  std::string File(const std::string& name) const { return path_ + "/" + name; }
+
+ private:
+  std::string path_;
+};
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string out;  ///< stdout
+  std::string err;  ///< stderr
+};
+
+/// Runs `vigil ARGS...` (the built executable) and captures its output.
+CommandResult RunVigil(const std::vector<std::string>& args);
+/// Runs any command line through /bin/sh.
+CommandResult RunShell(const std::string& command_line);
+
+/// Writes `text` to `path` (test fixtures).
+void WriteTextFile(const std::string& path, const std::string& text);
+std::string ReadTextFile(const std::string& path);
+
+}  // namespace vigil::test
