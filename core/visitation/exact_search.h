@@ -1,0 +1,37 @@
+#pragma once
+/// \file
+/// Exact feasibility of persistent visitation (seed §3.1.3-3.1.4): is there an infinite visit
+/// sequence from x(0) = r that never misses a deadline? Answers with a feasible cycle (a closed
+/// walk from the start object whose infinite repetition meets every deadline, with its margin)
+/// or a proof that none exists.
+///
+/// Method: depth-first search over post-visit states (p, x) - the states of the verifier
+/// automaton of Algorithm 3.1, mended (see docs/seed-notes.md and docs/visitation.md):
+///  - monotonicity: if x' >= x componentwise at the same position, every sequence feasible from
+///    x is feasible from x' (resets are fixed values, decrements are equal);
+///  - success: a state x' at the position of a state x on the current path with x' >= x closes a
+///    cycle: repeating the segment between them stays feasible forever (each pass starts with at
+///    least the slack of the previous one, and the segment visits every object, so the second
+///    pass is exactly periodic);
+///  - dead states: a state whose subtree holds no infinite path is recorded; any later state it
+///    dominates is dead too (dominance pruning). The state graph is finite (a state is a
+///    function of the last max_i r_i / min T_ij steps), so the search ends, and if it ends
+///    without a cycle no infinite feasible sequence exists (König's lemma);
+///  - a state where some object cannot be reached directly before its slack runs out is dead
+///    (the travel times are Euclidean, so no detour is faster).
+
+#include "core/visitation/visitation_solver.h"
+
+namespace vigil::visitation {
+
+class ExactSolver : public VisitationSolver {
+ public:
+  std::string Name() const override { return "exact"; }
+  /// kOptimal with `regime` = {transient 0, the cycle from the start object} and `margin` = its
+  /// least slack in the periodic regime; `steps` = one pass of the cycle from x(0). kInfeasible
+  /// when the search is exhausted; kStopped when `stop` fired. stats: states expanded, pruned.
+  VisitationResult Solve(const VisitationProblem& problem,
+                         const StopCondition& stop) const override;
+};
+
+}  // namespace vigil::visitation
