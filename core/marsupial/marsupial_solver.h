@@ -1,0 +1,78 @@
+#pragma once
+/// \file
+/// Multi-start solver for the marsupial problem (seed §5.2 and the §5.1 variants).
+///
+/// Like the seed's "number of candidate solutions, fmincon on each, keep the best" (§5.2.4), but
+/// on NLopt: every start is a seeded random point of the transcription (transcription.h) and is
+/// refined by SLSQP (NLopt LD_SLSQP) with analytic gradients and exact segment integrals. An
+/// optional global stage (NLopt GN_ISRES followed by SLSQP) is available for comparison; on the
+/// Table 5.1 instances it does not pay (docs/marsupial.md). Every solution is checked against the
+/// necessary conditions of §5.2.3 and classified for degeneracy.
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "core/common/solve_status.h"
+#include "core/common/stop_condition.h"
+#include "core/marsupial/marsupial_problem.h"
+#include "core/marsupial/necessary_conditions.h"
+#include "core/marsupial/transcription.h"
+
+namespace vigil::marsupial {
+
+enum class GlobalStage {
+  kNone,   ///< multi-start SLSQP only
+  kIsres,  ///< one NLopt GN_ISRES run (budget `global_evaluations`) polished by SLSQP, then the
+           ///< starts
+};
+
+struct SolverOptions {
+  int starts = 32;         ///< seeded SLSQP starts
+  int grid = 16;           ///< heading segments per phase
+  std::uint64_t seed = 1;  ///< master seed; start i uses MakeRng(seed, i)
+  GlobalStage global = GlobalStage::kNone;
+  int global_evaluations = 20000;
+  int max_evaluations = 3000;  ///< per SLSQP run
+  double ftol_rel = 1e-13;     ///< SLSQP relative tolerance on J
+  double feasibility = 1e-9;   ///< accepted scaled constraint violation
+  double agreement = 1e-6;     ///< relative cost gap under which a start "agrees" with the best
+  std::function<void()> on_start_done;  ///< called after every start (progress display)
+
+  /// Field paths as in marsupial.proto (`solver.starts`, ...).
+  Validation Validate() const;
+};
+
+/// What one start ended with.
+struct StartOutcome {
+  double cost = 0.0;       ///< J (unscaled), +inf if it failed
+  double violation = 0.0;  ///< max scaled constraint violation
+  bool feasible = false;
+  int evaluations = 0;
+  int nlopt_code = 0;  ///< nlopt_result
+};
+
+struct MarsupialResult : SolveSummary {
+  std::vector<double> x;  ///< best program point
+  Trajectory trajectory;  ///< decoded best point
+  bool released = false;  ///< the passenger is deployed (beta - alpha > 0)
+  bool released_at_once = false;
+  double cost = 0.0;  ///< J (5.79)
+  double violation = 0.0;
+  std::vector<StartOutcome> starts;
+  int feasible_starts = 0;
+  int agreeing_starts = 0;         ///< feasible starts within `agreement` of the best cost
+  double global_stage_cost = 0.0;  ///< cost reached by the global stage (if run), +inf otherwise
+  NecessaryConditions conditions;
+  Degeneracy degeneracy = Degeneracy::kNone;
+  std::string degeneracy_note;
+};
+
+/// Solves `problem`; stops early (status kStopped, best so far) when `stop` fires.
+MarsupialResult Solve(const MarsupialProblem& problem, const SolverOptions& options,
+                      const StopCondition& stop = {});
+
+/// A random program point for start `start` (exposed for tests of the gradients).
+std::vector<double> RandomStart(const Transcription& tr, std::uint64_t seed, std::uint64_t start);
+
+}  // namespace vigil::marsupial
