@@ -14,8 +14,10 @@ namespace vigil::marsupial {
 Validation SolverOptions::Validate() const {
   if (starts < 1 || starts > 100000)
     return FieldError{"solver.starts", "an integer in [1, 100000]", std::to_string(starts)};
-  if (grid < 1 || grid > 1000)
-    return FieldError{"solver.grid", "an integer in [1, 1000]", std::to_string(grid)};
+  // SLSQP's dense quasi-Newton step costs O(n^3) in the ~3 grid variables: beyond 128 segments
+  // per phase a single start takes minutes.
+  if (grid < 1 || grid > 128)
+    return FieldError{"solver.grid", "an integer in [1, 128]", std::to_string(grid)};
   if (global_evaluations < 1)
     return FieldError{"solver.global_evaluations", "an integer >= 1",
                       std::to_string(global_evaluations)};

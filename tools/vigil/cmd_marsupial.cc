@@ -82,7 +82,14 @@ void Plot(const std::string& path, const MarsupialProblem& p, const MarsupialRes
   object.color = "black", object.point_type = 3, object.point_size = 2.0;
   release.color = "#2ca02c", release.point_type = 9, release.point_size = 1.8;
   if (r.released) release.x = {t.ReleasePoint().x()}, release.y = {t.ReleasePoint().y()};
-  panel.series = {carrier, passenger, arrows, start, release, object};
+  // The line through the object and x_c0, on which Theorem 5.2.3 puts both paths.
+  plot::Series line{"line through object and start", plot::Style::kLines};
+  line.color = "gray";
+  line.dashed = true;
+  line.width = 1.0;
+  const Point2 far = 1.2 * p.carrier_start;
+  line.x = {0.0, far.x()}, line.y = {0.0, far.y()};
+  panel.series = {line, carrier, passenger, arrows, start, release, object};
   // A square window around both paths and the object, so equal axes do not squeeze the map.
   double x0 = 0, x1 = 0, y0 = 0, y1 = 0;
   for (const auto* s : {&carrier, &passenger}) {
