@@ -200,7 +200,8 @@ class Lookahead {
       // With kAfterReset one object (the last destination) may escape its decrease.
       return std::min(fixed, after_reset_ ? m2 : m1);
     }
-    // Max-sum: end sum = S - n T + sum over reset objects (G_j + t_j), t_j <= T, G_j = r_j - y_j.
+    // Max-sum: end sum = S - n T + sum over objects reset in the remaining steps of (G_j + t_j),
+    // G_j = r_j - y_j, t_j = time of j's last reset (<= T), T = remaining time >= r_min.
     double s = 0.0;
     gains_.clear();
     for (int j : active_) {
@@ -213,10 +214,13 @@ class Lookahead {
     std::partial_sort(gains_.begin(), gains_.begin() + resets, gains_.end(),
                       [](double a, double c) { return a > c; });
     const double n_act = static_cast<double>(active_.size());
+    // v distinct objects reset last at v distinct remaining steps: at least 0+1+..+(v-1) steps
+    // follow those resets (1+..+v when the final step does not reset), each >= t_min.
     double best = s - n_act * r_min, acc = 0.0;
     for (int v = 1; v <= resets; ++v) {
       acc += gains_[Idx(v - 1)];
-      best = std::max(best, s + acc - (n_act - v) * r_min);
+      const double after = after_reset_ ? 0.5 * v * (v - 1) : 0.5 * v * (v + 1);
+      best = std::max(best, s + acc - (n_act - v) * r_min - after * t_min_);
     }
     return best;
   }

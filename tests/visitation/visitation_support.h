@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "core/common/rng.h"
+#include "core/visitation/random_problem.h"
 #include "core/visitation/visitation_problem.h"
 #include "services/convert/visitation_convert.h"
 #include "tests/support/test_support.h"
@@ -16,9 +16,7 @@
 namespace vigil::visitation::testing {
 
 /// Shipped(name): loads sim/scenarios/visitation-<name>.json through the real conversion.
-/// RandomInstance(seed, n, lo, hi): n objects uniform in a 100 x 100 square, speed 10, deadlines
-///   uniform in [lo, hi] x n x (mean pairwise travel time): a mix of feasible and infeasible
-///   instances.
+/// RandomInstance(seed, n, lo, hi): RandomVisitationProblem (core/visitation/random_problem.h).
 /// ReplayMargin(p, visits): replays destinations from the start object, from x(0) = r; returns
 ///   the least slack on arrival over all objects and steps (negative = a deadline was missed).
 /// CyclicMargin(p, cycle): for a closed walk from the start object repeated forever, the least
@@ -30,24 +28,9 @@ inline VisitationProblem Shipped(const std::string& name) {
       .problem;
 }
 
-inline VisitationProblem RandomInstance(std::uint64_t seed, int n, double lo = 1.0,
-                                        double hi = 4.0) {
-  Rng rng = MakeRng(seed, 17);
-  VisitationProblem p;
-  p.speed = 10.0;
-  for (int i = 0; i < n; ++i) {
-    VisitObject o;
-    o.id = static_cast<std::uint32_t>(i + 1);
-    o.position = Point2(100 * Uniform01(rng), 100 * Uniform01(rng));
-    p.objects.push_back(o);
-  }
-  double mean = 0;
-  for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < n; ++j) mean += (p.objects[i].position - p.objects[j].position).norm();
-  }
-  mean /= n * (n - 1) * p.speed;
-  for (auto& o : p.objects) o.deadline = mean * n * (lo + (hi - lo) * Uniform01(rng));
-  return p;
+inline VisitationProblem RandomInstance(std::uint64_t seed, int n, double lo = 0.6,
+                                        double hi = 1.6) {
+  return RandomVisitationProblem(seed, n, lo, hi);
 }
 
 namespace detail {
