@@ -1,0 +1,149 @@
+#include "services/convert/recording_convert.h"
+
+namespace vigil::convert {
+
+namespace {
+template <typename Array, typename Field>
+void PutCounts(const Array& a, Field* f) {
+  for (auto v : a) f->Add(v);
+}
+template <typename Field>
+sim::TopicCounts GetCounts(const Field& f) {
+  sim::TopicCounts c{};
+  for (int i = 0; i < f.size() && i < sim::kTopicCount; ++i)
+    c[static_cast<std::size_t>(i)] = f.Get(i);
+  return c;
+}
+
+struct ToPb {
+  pb::Record* r;
+  void operator()(const sim::Clock& c) const {
+    auto* p = r->mutable_clock();
+    p->set_step(c.step), p->set_time(c.time), p->set_final(c.final),
+        p->set_end_reason(c.end_reason);
+    PutCounts(c.expected, p->mutable_expected());
+  }
+  void operator()(const sim::StepDone& d) const {
+    auto* p = r->mutable_step_done();
+    p->set_participant(d.participant), p->set_step(d.step);
+    PutCounts(d.published, p->mutable_published());
+  }
+  void operator()(const sim::AgentState& s) const {
+    auto* p = r->mutable_agent_state();
+    p->set_agent(s.agent), p->set_x(s.x), p->set_y(s.y), p->set_fuel(s.fuel), p->set_at(s.at);
+    p->set_destination(s.destination), p->set_arrival_time(s.arrival_time);
+    p->set_needs_command(s.needs_command), p->set_out_of_fuel(s.out_of_fuel);
+    p->set_refuels(s.refuels), p->set_fuel_used(s.fuel_used), p->set_distance(s.distance);
+    p->set_command_latency_ns(s.command_latency_ns);
+  }
+  void operator()(const sim::AgentCommand& c) const {
+    auto* p = r->mutable_agent_command();
+    p->set_agent(c.agent), p->set_destination(c.destination), p->set_sent_wall_ns(c.sent_wall_ns);
+  }
+  void operator()(const sim::SensorQuery& q) const {
+    auto* p = r->mutable_sensor_query();
+    p->set_agent(q.agent), p->set_stationary(q.stationary), p->set_time(q.time);
+  }
+  void operator()(const sim::SensorReport& s) const {
+    auto* p = r->mutable_sensor_report();
+    p->set_stationary(s.stationary), p->set_agent(s.agent), p->set_query_time(s.query_time);
+    p->set_visits(s.visits);
+    for (double d : s.detections) p->add_detections(d);
+  }
+  void operator()(const sim::WorldState& w) const {
+    auto* p = r->mutable_world_state();
+    p->set_time(w.time);
+    for (double v : w.slack) p->add_slack(v);
+    for (double v : w.truth) p->add_truth(v);
+  }
+  void operator()(const sim::MissionEvent& m) const {
+    auto* p = r->mutable_mission_event();
+    p->set_kind(static_cast<std::uint32_t>(m.kind)), p->set_agent(m.agent), p->set_node(m.node);
+    p->set_time(m.time), p->set_value(m.value), p->set_slack(m.slack), p->set_text(m.text);
+  }
+};
+}  // namespace
+
+pb::Record ToRecord(const sim::Envelope& e) {
+  pb::Record r;
+  r.set_step(e.step), r.set_time(e.time), r.set_source(e.source), r.set_seq(e.seq);
+  r.set_wall_ns(e.wall_ns), r.set_topic(static_cast<std::uint32_t>(e.topic()));
+  std::visit(ToPb{&r}, e.payload);
+  return r;
+}
+
+bool FromRecord(const pb::Record& r, sim::Envelope* e) {
+  e->step = r.step(), e->time = r.time(), e->source = r.source(), e->seq = r.seq();
+  e->wall_ns = r.wall_ns(), e->rx_wall_ns = 0;
+  switch (r.payload_case()) {
+    case pb::Record::kClock: {
+      const auto& p = r.clock();
+      e->payload =
+          sim::Clock{p.step(), p.time(), p.final(), p.end_reason(), GetCounts(p.expected())};
+      return true;
+    }
+    case pb::Record::kStepDone: {
+      const auto& p = r.step_done();
+      e->payload = sim::StepDone{p.participant(), p.step(), GetCounts(p.published())};
+      return true;
+    }
+    case pb::Record::kAgentState: {
+      const auto& p = r.agent_state();
+      e->payload = sim::AgentState{p.agent(),
+                                   p.x(),
+                                   p.y(),
+                                   p.fuel(),
+                                   p.at(),
+                                   p.destination(),
+                                   p.arrival_time(),
+                                   p.needs_command(),
+                                   p.out_of_fuel(),
+                                   p.refuels(),
+                                   p.fuel_used(),
+                                   p.distance(),
+                                   p.command_latency_ns()};
+      return true;
+    }
+    case pb::Record::kAgentCommand: {
+      const auto& p = r.agent_command();
+      e->payload = sim::AgentCommand{p.agent(), p.destination(), p.sent_wall_ns()};
+      return true;
+    }
+    case pb::Record::kSensorQuery: {
+      const auto& p = r.sensor_query();
+      e->payload = sim::SensorQuery{p.agent(), p.stationary(), p.time()};
+      return true;
+    }
+    case pb::Record::kSensorReport: {
+      const auto& p = r.sensor_report();
+      e->payload = sim::SensorReport{p.stationary(),
+                                     p.agent(),
+                                     p.query_time(),
+                                     p.visits(),
+                                     {p.detections().begin(), p.detections().end()}};
+      return true;
+    }
+    case pb::Record::kWorldState: {
+      const auto& p = r.world_state();
+      e->payload = sim::WorldState{
+          p.time(), {p.slack().begin(), p.slack().end()}, {p.truth().begin(), p.truth().end()}};
+      return true;
+    }
+    case pb::Record::kMissionEvent: {
+      const auto& p = r.mission_event();
+      if (p.kind() > static_cast<std::uint32_t>(sim::EventKind::kMission)) return false;
+      e->payload = sim::MissionEvent{static_cast<sim::EventKind>(p.kind()),
+                                     p.agent(),
+                                     p.node(),
+                                     p.time(),
+                                     p.value(),
+                                     p.slack(),
+                                     p.text()};
+      return true;
+    }
+    default:
+      return false;
+  }
+}
+
+}  // namespace vigil::convert

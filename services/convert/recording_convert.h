@@ -1,0 +1,14 @@
+#pragma once
+/// \file
+/// Runtime samples (sim::Envelope) <-> recording records (pb::Record), both ways, lossless.
+
+#include "recording.pb.h"
+#include "sim/envelope.h"
+
+namespace vigil::convert {
+
+pb::Record ToRecord(const sim::Envelope& e);
+/// False when the record holds no sample (the `end` record, or an unknown payload).
+bool FromRecord(const pb::Record& r, sim::Envelope* e);
+
+}  // namespace vigil::convert

@@ -1,0 +1,67 @@
+#include "services/convert/runtime_convert.h"
+
+#include "services/io/input_error.h"
+#include "services/io/json_message.h"
+#include "sim/mission.h"
+
+namespace vigil::convert {
+
+sim::MissionSpec ToMissionSpec(const pb::Scenario& sc, const std::string& source) {
+  sim::MissionSpec s;
+  s.name = sc.name();
+  s.seed = sc.seed();
+  for (const auto& st : sc.stationary())
+    s.stationary.push_back(
+        {st.id(), st.name(), Point2(st.position().x(), st.position().y()), st.deadline()});
+  for (int i = 0; i < sc.depots_size(); ++i) {
+    const auto& d = sc.depots(i);
+    if (!d.is_base()) continue;
+    if (s.has_base)
+      throw io::InputError(source, FieldPath("depots", static_cast<std::size_t>(i), "is_base"),
+                           "expected a single base, found a second one");
+    s.has_base = true;
+    s.base = Point2(d.position().x(), d.position().y());
+  }
+  for (const auto& m : sc.mobile()) {
+    sim::MobileSpec ms{m.id(),
+                       m.name(),
+                       m.speed(),
+                       m.fuel_capacity(),
+                       m.consumption_rate(),
+                       m.initial_fuel(),
+                       static_cast<std::int32_t>(m.start_stationary())};
+    if (ms.fuel_capacity > 0 && ms.initial_fuel == 0) ms.initial_fuel = ms.fuel_capacity;
+    s.mobile.push_back(ms);
+  }
+  const auto& r = sc.runtime();
+  if (!r.mission().empty()) s.runtime.mission = r.mission();
+  if (!r.variant().empty() && !sim::ParseVariant(r.variant(), &s.runtime.variant))
+    throw io::InputError(source, "runtime.variant",
+                         "expected \"central\" or \"decentralized\", got \"" + r.variant() + "\"");
+  if (r.step() != 0) s.runtime.step = r.step();
+  if (r.mission_time() != 0) s.runtime.mission_time = r.mission_time();
+  if (!r.heuristic().empty()) s.runtime.heuristic = r.heuristic();
+  s.runtime.fuel_reserve = r.fuel_reserve();
+  if (r.sensors_per_process() != 0) s.runtime.sensors_per_process = r.sensors_per_process();
+  if (r.step_timeout() != 0) s.runtime.step_timeout = r.step_timeout();
+  const sim::Mission* mission = sim::FindMission(s.runtime.mission);
+  if (mission == nullptr) {
+    std::string names;
+    for (const auto& n : sim::MissionNames()) names += (names.empty() ? "" : ", ") + n;
+    throw io::InputError(source, "runtime.mission",
+                         "expected one of: " + names + ", got \"" + s.runtime.mission + "\"");
+  }
+  if (auto e = s.Validate()) throw io::InputError(source, *e);
+  if (auto e = mission->Validate(s)) throw io::InputError(source, *e);
+  return s;
+}
+
+sim::MissionSpec LoadMissionSpec(const std::string& path, std::string* json_out) {
+  const std::string text = io::ReadFile(path);
+  pb::Scenario sc;
+  io::ParseJsonMessage(text, path, &sc);
+  if (json_out) *json_out = text;
+  return ToMissionSpec(sc, path);
+}
+
+}  // namespace vigil::convert

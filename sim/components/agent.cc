@@ -1,0 +1,116 @@
+#include "sim/components/agent.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace vigil::sim {
+
+namespace {
+const MobileSpec& FindMobile(const MissionSpec& spec, std::uint32_t id) {
+  const MobileSpec* m = spec.Mobile(id);
+  if (m == nullptr) throw std::invalid_argument("no mobile agent with id " + std::to_string(id));
+  return *m;
+}
+}  // namespace
+
+AgentComponent::AgentComponent(const MissionSpec& spec, const Mission& mission, std::uint32_t id)
+    : spec_(spec), me_(FindMobile(spec, id)) {
+  s_.agent = id;
+  const Point2 p = spec.NodePosition(me_.start_node);
+  s_.x = p.x(), s_.y = p.y();
+  s_.fuel = me_.fuel_capacity > 0 ? me_.initial_fuel : 0.0;
+  s_.at = me_.start_node;
+  s_.needs_command = true;
+  if (spec.runtime.variant == Variant::kDecentralized) {
+    coordinator_ = mission.MakeCoordinator(spec);
+    tracker_ = std::make_unique<KnowledgeTracker>(spec);
+  }
+}
+
+std::vector<Topic> AgentComponent::Subscriptions() const {
+  if (coordinator_) return {Topic::kAgentState};
+  return {Topic::kAgentCommand};
+}
+
+std::vector<Topic> AgentComponent::Publications() const {
+  return {Topic::kAgentState, Topic::kSensorQuery};
+}
+
+void AgentComponent::Burn(double duration) {
+  if (me_.fuel_capacity <= 0) return;
+  const double f = duration * me_.consumption_rate;
+  s_.fuel -= f;
+  s_.fuel_used += f;
+}
+
+bool AgentComponent::Advance(double t0, double dt) {
+  if (s_.out_of_fuel) return false;
+  if (s_.destination == kNoNode) {
+    if (s_.at != kBaseNode) Burn(dt);  // waiting away from the base burns fuel (3.40)
+    return false;
+  }
+  const Point2 pos(s_.x, s_.y);
+  const Point2 target = spec_.NodePosition(s_.destination);
+  const double remaining = (target - pos).norm();
+  double fly = std::min(dt, remaining / me_.speed);
+  // Runs dry before the end of this leg of the step?
+  if (me_.fuel_capacity > 0 && me_.consumption_rate > 0 && s_.fuel < fly * me_.consumption_rate) {
+    fly = std::max(0.0, s_.fuel / me_.consumption_rate);
+    s_.out_of_fuel = true;
+  }
+  const Point2 next =
+      remaining > 0 ? Point2(pos + (target - pos) * (fly * me_.speed / remaining)) : pos;
+  s_.at = kNoNode;
+  s_.distance += fly * me_.speed;
+  Burn(fly);
+  if (s_.out_of_fuel) {
+    s_.fuel = 0.0;
+    s_.x = next.x(), s_.y = next.y();
+    s_.destination = kNoNode;
+    return false;
+  }
+  if (fly * me_.speed < remaining) {
+    s_.x = next.x(), s_.y = next.y();
+    return false;
+  }
+  // Arrived within the step.
+  s_.x = target.x(), s_.y = target.y();
+  s_.at = s_.destination;
+  s_.destination = kNoNode;
+  s_.arrival_time = t0 + fly;
+  if (s_.at == kBaseNode) {
+    if (me_.fuel_capacity > 0) s_.fuel = me_.fuel_capacity;
+    ++s_.refuels;
+    return false;
+  }
+  Burn(dt - fly);
+  return true;
+}
+
+void AgentComponent::Step(const StepContext& ctx, std::span<const Envelope> inbox, Outbox& out) {
+  if (ctx.final) return;
+  const bool reached = ctx.step > 0 && Advance(ctx.time - ctx.dt, ctx.dt);
+  if (coordinator_) {
+    tracker_->Absorb(ctx.time, inbox);
+    const Knowledge& k = tracker_->knowledge();
+    const auto mine = k.agents.find(me_.id);
+    if (mine != k.agents.end() && mine->second.needs_command && s_.needs_command) {
+      for (const auto& c : coordinator_->Decide(k, k.Waiting()))
+        if (c.agent == me_.id) s_.destination = c.destination;
+    }
+  } else {
+    for (const auto& e : inbox) {
+      const auto* c = std::get_if<AgentCommand>(&e.payload);
+      if (c == nullptr || c->agent != me_.id || s_.out_of_fuel) continue;
+      s_.destination = c->destination;
+      if (c->sent_wall_ns > 0 && e.rx_wall_ns > 0)
+        s_.command_latency_ns = e.rx_wall_ns - c->sent_wall_ns;
+    }
+  }
+  if (s_.destination == s_.at && s_.at != kNoNode) s_.destination = kNoNode;  // already there
+  s_.needs_command = s_.at != kNoNode && s_.destination == kNoNode && !s_.out_of_fuel;
+  if (reached) out.Publish(SensorQuery{me_.id, static_cast<std::uint32_t>(s_.at), s_.arrival_time});
+  out.Publish(s_);
+}
+
+}  // namespace vigil::sim

@@ -1,0 +1,35 @@
+#pragma once
+/// \file
+/// A mobile agent: straight lines at constant speed, fuel burnt at f_c in flight and while waiting
+/// away from the base, refuelled to capacity on reaching the base (3.40). On reaching a stationary
+/// agent it queries it. It executes AgentCommands (central variant) or, in the decentralized
+/// variant, runs the mission's Coordinator itself on what its teammates announced.
+
+#include <memory>
+#include <optional>
+
+#include "sim/component.h"
+#include "sim/mission.h"
+
+namespace vigil::sim {
+
+class AgentComponent : public Component {
+ public:
+  AgentComponent(const MissionSpec& spec, const Mission& mission, std::uint32_t id);
+  std::vector<Topic> Subscriptions() const override;
+  std::vector<Topic> Publications() const override;
+  void Step(const StepContext& ctx, std::span<const Envelope> inbox, Outbox& out) override;
+
+ private:
+  /// Moves from ctx.time - dt to ctx.time; returns true on reaching a stationary agent.
+  bool Advance(double t0, double dt);
+  void Burn(double duration);
+
+  const MissionSpec& spec_;
+  const MobileSpec& me_;
+  AgentState s_;
+  std::unique_ptr<Coordinator> coordinator_;   // decentralized only
+  std::unique_ptr<KnowledgeTracker> tracker_;  // decentralized only
+};
+
+}  // namespace vigil::sim

@@ -1,0 +1,63 @@
+#include "sim/components/world.h"
+
+namespace vigil::sim {
+
+WorldComponent::WorldComponent(const MissionSpec& spec, const Mission& mission)
+    : spec_(spec),
+      truth_(mission.MakeGroundTruth(spec)),
+      last_present_(spec.stationary.size(), 0.0),
+      missed_(spec.stationary.size(), false) {
+  for (const auto& m : spec.mobile) last_arrival_[m.id] = {m.start_node, 0.0};
+}
+
+void WorldComponent::Step(const StepContext& ctx, std::span<const Envelope> inbox, Outbox& out) {
+  if (ctx.final) return;
+  double obs_time = 0.0;
+  for (const auto& e : inbox) {
+    const auto* s = std::get_if<AgentState>(&e.payload);
+    if (s == nullptr) continue;
+    obs_time = e.time;
+    auto& last = last_arrival_[s->agent];
+    const bool arrived =
+        s->at != kNoNode && (s->at != last.first || s->arrival_time != last.second);
+    if (s->at != kNoNode) last = {s->at, s->arrival_time};
+    if (arrived && s->at == kBaseNode) {
+      out.Publish(MissionEvent{EventKind::kRefuel, s->agent, kBaseNode, s->arrival_time,
+                               static_cast<double>(s->refuels), 0.0, ""});
+    }
+    const int i = s->at > 0 ? spec_.StationaryIndex(static_cast<std::uint32_t>(s->at)) : -1;
+    if (i >= 0) {
+      const auto u = static_cast<std::size_t>(i);
+      if (arrived) {
+        const double gap = s->arrival_time - last_present_[u];
+        out.Publish(MissionEvent{EventKind::kVisit, s->agent, s->at, s->arrival_time, gap,
+                                 spec_.stationary[u].deadline - gap, ""});
+        missed_[u] = false;
+      }
+      last_present_[u] = e.time;
+    }
+    if (s->out_of_fuel && !dry_[s->agent]) {
+      dry_[s->agent] = true;
+      out.Publish(MissionEvent{EventKind::kOutOfFuel, s->agent, kNoNode, e.time, 0.0, 0.0,
+                               "out of fuel in flight"});
+    }
+  }
+  WorldState w;
+  w.time = ctx.step == 0 ? 0.0 : ctx.time - ctx.dt;
+  if (ctx.step > 0 && obs_time > 0) w.time = obs_time;
+  for (std::size_t i = 0; i < spec_.stationary.size(); ++i) {
+    const double r = spec_.stationary[i].deadline;
+    const double slack = r - (w.time - last_present_[i]);
+    w.slack.push_back(slack);
+    if (slack < 0 && !missed_[i]) {
+      missed_[i] = true;
+      out.Publish(MissionEvent{EventKind::kDeadlineMissed, 0,
+                               static_cast<std::int32_t>(spec_.stationary[i].id),
+                               last_present_[i] + r, 0.0, slack, "revisit deadline missed"});
+    }
+  }
+  if (truth_) truth_->Step(ctx, inbox, w, out);
+  out.Publish(std::move(w));
+}
+
+}  // namespace vigil::sim

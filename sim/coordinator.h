@@ -1,0 +1,57 @@
+#pragma once
+/// \file
+/// The decision side of a mission. A Coordinator turns a knowledge snapshot (what agents relayed up
+/// to the previous step) into commands for the agents that need one. The central variant runs it in
+/// the planner for the whole team; the decentralized variant runs the same object in every agent,
+/// on the same snapshot, and each agent keeps only its own command. Because the snapshot and the
+/// decision are deterministic, teammates that decide in the same step compute the same joint
+/// assignment, so two agents never claim the same stationary agent.
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "sim/envelope.h"
+#include "sim/mission_spec.h"
+
+namespace vigil::sim {
+
+/// What a decider knows: the latest state of every agent and when each stationary agent was last
+/// seen with an agent at it.
+struct Knowledge {
+  const MissionSpec* spec = nullptr;
+  double time = 0.0;               ///< decision time (the current step's time)
+  std::vector<double> last_visit;  ///< per stationary index: last time an agent was there
+  std::map<std::uint32_t, AgentState> agents;  ///< latest state per agent id
+  std::vector<SensorReport> reports;           ///< sensor answers relayed in the previous step
+
+  /// Slack x_i(time) = r_i - (time - last_visit_i) of stationary index i (3.41).
+  double Slack(std::size_t i) const;
+  /// Agents whose latest state asks for a command, ascending id.
+  std::vector<std::uint32_t> Waiting() const;
+};
+
+/// Keeps a Knowledge up to date from the samples of each step.
+class KnowledgeTracker {
+ public:
+  explicit KnowledgeTracker(const MissionSpec& spec);
+  /// Absorbs a step's inbox (AgentState, SensorReport) and sets the decision time.
+  void Absorb(double now, std::span<const Envelope> inbox);
+  const Knowledge& knowledge() const { return k_; }
+
+ private:
+  Knowledge k_;
+};
+
+class Coordinator {
+ public:
+  virtual ~Coordinator() = default;
+  /// Commands for the agents in `deciding` (ascending ids), decided one after the other so that
+  /// later ones see earlier ones' claims. An agent may get no command (it waits a step).
+  virtual std::vector<AgentCommand> Decide(const Knowledge& k,
+                                           const std::vector<std::uint32_t>& deciding) = 0;
+};
+
+}  // namespace vigil::sim

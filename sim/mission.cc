@@ -1,0 +1,37 @@
+#include "sim/mission.h"
+
+#include "sim/visitation/visitation_mission.h"
+
+namespace vigil::sim {
+
+std::unique_ptr<GroundTruth> Mission::MakeGroundTruth(const MissionSpec&) const { return nullptr; }
+std::unique_ptr<SensorModel> Mission::MakeSensorModel(const MissionSpec&, std::uint32_t) const {
+  return nullptr;
+}
+Validation Mission::Validate(const MissionSpec&) const { return std::nullopt; }
+
+namespace {
+const std::vector<std::unique_ptr<Mission>>& Missions() {
+  static const auto* missions = [] {
+    auto* v = new std::vector<std::unique_ptr<Mission>>();
+    v->push_back(std::make_unique<VisitationMission>());
+    // Further missions (pursuit) register here.
+    return v;
+  }();
+  return *missions;
+}
+}  // namespace
+
+const Mission* FindMission(const std::string& name) {
+  for (const auto& m : Missions())
+    if (m->Name() == name) return m.get();
+  return nullptr;
+}
+
+std::vector<std::string> MissionNames() {
+  std::vector<std::string> names;
+  for (const auto& m : Missions()) names.push_back(m->Name());
+  return names;
+}
+
+}  // namespace vigil::sim

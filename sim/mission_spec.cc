@@ -1,0 +1,98 @@
+#include "sim/mission_spec.h"
+
+#include <cmath>
+#include <set>
+
+namespace vigil::sim {
+
+const char* VariantName(Variant v) { return v == Variant::kCentral ? "central" : "decentralized"; }
+
+bool ParseVariant(const std::string& text, Variant* out) {
+  if (text == "central")
+    *out = Variant::kCentral;
+  else if (text == "decentralized")
+    *out = Variant::kDecentralized;
+  else
+    return false;
+  return true;
+}
+
+std::uint64_t MissionSpec::Steps() const {
+  return static_cast<std::uint64_t>(std::ceil(runtime.mission_time / runtime.step - 1e-9));
+}
+
+Point2 MissionSpec::NodePosition(std::int32_t node) const {
+  if (node <= 0) return base;
+  const int i = StationaryIndex(static_cast<std::uint32_t>(node));
+  return i < 0 ? base : stationary[static_cast<std::size_t>(i)].position;
+}
+
+int MissionSpec::StationaryIndex(std::uint32_t id) const {
+  for (std::size_t i = 0; i < stationary.size(); ++i)
+    if (stationary[i].id == id) return static_cast<int>(i);
+  return -1;
+}
+
+const MobileSpec* MissionSpec::Mobile(std::uint32_t id) const {
+  for (const auto& m : mobile)
+    if (m.id == id) return &m;
+  return nullptr;
+}
+
+Validation MissionSpec::Validate() const {
+  auto finite_pos = [](double v) { return std::isfinite(v) && v > 0; };
+  if (stationary.empty()) return FieldError{"stationary", "at least one stationary agent", "none"};
+  if (mobile.empty()) return FieldError{"mobile", "at least one mobile agent", "none"};
+  std::set<std::uint32_t> ids;
+  for (std::size_t i = 0; i < stationary.size(); ++i) {
+    const auto& s = stationary[i];
+    if (s.id < 1 || !ids.insert(s.id).second)
+      return FieldError{FieldPath("stationary", i, "id"), "a unique id >= 1", std::to_string(s.id)};
+    if (!finite_pos(s.deadline))
+      return FieldError{FieldPath("stationary", i, "deadline"), "a number > 0",
+                        PrintNumber(s.deadline)};
+    if (!std::isfinite(s.position.x()) || !std::isfinite(s.position.y()))
+      return FieldError{FieldPath("stationary", i, "position"), "finite coordinates", ""};
+  }
+  ids.clear();
+  for (std::size_t i = 0; i < mobile.size(); ++i) {
+    const auto& m = mobile[i];
+    if (m.id < 1 || !ids.insert(m.id).second)
+      return FieldError{FieldPath("mobile", i, "id"), "a unique id >= 1", std::to_string(m.id)};
+    if (!finite_pos(m.speed))
+      return FieldError{FieldPath("mobile", i, "speed"), "a number > 0", PrintNumber(m.speed)};
+    if (!std::isfinite(m.fuel_capacity) || m.fuel_capacity < 0)
+      return FieldError{FieldPath("mobile", i, "fuel_capacity"), "a number >= 0",
+                        PrintNumber(m.fuel_capacity)};
+    if (!std::isfinite(m.consumption_rate) || m.consumption_rate < 0)
+      return FieldError{FieldPath("mobile", i, "consumption_rate"), "a number >= 0",
+                        PrintNumber(m.consumption_rate)};
+    if (m.fuel_capacity > 0 && (m.initial_fuel < 0 || m.initial_fuel > m.fuel_capacity))
+      return FieldError{FieldPath("mobile", i, "initial_fuel"), "a number in [0, fuel_capacity]",
+                        PrintNumber(m.initial_fuel)};
+    if (m.fuel_capacity > 0 && !has_base)
+      return FieldError{"depots",
+                        "a depot with is_base = true (mobile agents have a fuel capacity)", "none"};
+    if (m.start_node == 0 && !has_base)
+      return FieldError{FieldPath("mobile", i, "start_stationary"),
+                        "the id of a stationary agent (there is no base)", "0"};
+    if (m.start_node > 0 && StationaryIndex(static_cast<std::uint32_t>(m.start_node)) < 0)
+      return FieldError{FieldPath("mobile", i, "start_stationary"), "the id of a stationary agent",
+                        std::to_string(m.start_node)};
+  }
+  if (!finite_pos(runtime.step))
+    return FieldError{"runtime.step", "a number > 0", PrintNumber(runtime.step)};
+  if (!finite_pos(runtime.mission_time) || runtime.mission_time / runtime.step > 1e7)
+    return FieldError{"runtime.mission_time", "a number > 0 and at most 1e7 steps",
+                      PrintNumber(runtime.mission_time)};
+  if (!std::isfinite(runtime.fuel_reserve) || runtime.fuel_reserve < 0)
+    return FieldError{"runtime.fuel_reserve", "a number >= 0", PrintNumber(runtime.fuel_reserve)};
+  if (runtime.sensors_per_process < 1)
+    return FieldError{"runtime.sensors_per_process", "an integer >= 1", "0"};
+  if (!finite_pos(runtime.step_timeout))
+    return FieldError{"runtime.step_timeout", "a number of seconds > 0",
+                      PrintNumber(runtime.step_timeout)};
+  return std::nullopt;
+}
+
+}  // namespace vigil::sim

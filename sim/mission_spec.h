@@ -1,0 +1,68 @@
+#pragma once
+/// \file
+/// What a runtime run flies, in plain C++ (built from the scenario by
+/// services/convert/runtime_convert): the stationary agents, the mobile agents, the base, and the
+/// runtime options. Field paths of Validate() use the scenario file's names.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/common/field_error.h"
+#include "core/common/geometry.h"
+
+namespace vigil::sim {
+
+enum class Variant { kCentral, kDecentralized };
+const char* VariantName(Variant v);
+/// "central" | "decentralized"; false for anything else.
+bool ParseVariant(const std::string& text, Variant* out);
+
+struct StationarySpec {
+  std::uint32_t id = 0;
+  std::string name;
+  Point2 position = Point2::Zero();
+  double deadline = 0.0;  ///< r_i
+};
+
+struct MobileSpec {
+  std::uint32_t id = 0;
+  std::string name;
+  double speed = 0.0;
+  double fuel_capacity = 0.0;     ///< 0 = fuel ignored
+  double consumption_rate = 0.0;  ///< fuel per unit time in flight (f_c)
+  double initial_fuel = 0.0;
+  std::int32_t start_node = 0;  ///< stationary id, 0 = base
+};
+
+struct RuntimeSpec {
+  std::string mission = "visitation-team";
+  Variant variant = Variant::kCentral;
+  double step = 0.1;
+  double mission_time = 100.0;
+  std::string heuristic = "edf";
+  double fuel_reserve = 0.0;
+  std::uint32_t sensors_per_process = 1;
+  double step_timeout = 10.0;
+};
+
+struct MissionSpec {
+  std::string name;
+  std::uint64_t seed = 0;
+  std::vector<StationarySpec> stationary;
+  std::vector<MobileSpec> mobile;
+  bool has_base = false;
+  Point2 base = Point2::Zero();
+  RuntimeSpec runtime;
+
+  /// Number of steps: ceil(mission_time / step).
+  std::uint64_t Steps() const;
+  /// Position of a node (stationary id or kBaseNode).
+  Point2 NodePosition(std::int32_t node) const;
+  /// Index of stationary `id` in `stationary`, or -1.
+  int StationaryIndex(std::uint32_t id) const;
+  const MobileSpec* Mobile(std::uint32_t id) const;
+  Validation Validate() const;
+};
+
+}  // namespace vigil::sim

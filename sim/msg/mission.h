@@ -1,0 +1,42 @@
+#pragma once
+/// \file
+/// Ground truth and mission events, published by the world.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace vigil::sim {
+
+/// Ground truth at `time` (the time of the agent states the world consumed, i.e. the previous
+/// step).
+struct WorldState {
+  double time = 0.0;
+  std::vector<double> slack;  ///< x_i(t) per stationary agent, in scenario order (3.41)
+  std::vector<double>
+      truth;  ///< mission-defined ground truth (e.g. the intruder's x, y); empty for visitation
+
+  bool operator==(const WorldState&) const = default;
+};
+
+enum class EventKind : std::uint8_t {
+  kVisit = 0,           ///< agent reached stationary `node`; value = idle gap, slack = r - gap
+  kRefuel = 1,          ///< agent reached the base and refuelled; value = fuel taken
+  kDeadlineMissed = 2,  ///< node's slack went below 0 at `time`
+  kOutOfFuel = 3,       ///< agent ran dry in flight
+  kMission = 4,         ///< mission-defined (text says what)
+};
+
+struct MissionEvent {
+  EventKind kind = EventKind::kVisit;
+  std::uint32_t agent = 0;
+  std::int32_t node = -1;
+  double time = 0.0;
+  double value = 0.0;
+  double slack = 0.0;
+  std::string text;
+
+  bool operator==(const MissionEvent&) const = default;
+};
+
+}  // namespace vigil::sim

@@ -1,0 +1,69 @@
+#include "sim/run_metrics.h"
+
+#include <algorithm>
+
+namespace vigil::sim {
+
+bool RunMetrics::AllVisited() const {
+  return std::all_of(stationary.begin(), stationary.end(),
+                     [](const StationaryMetrics& s) { return s.visits > 0; });
+}
+
+MetricsAccumulator::MetricsAccumulator(const MissionSpec& spec)
+    : spec_(spec), idle_sum_(spec.stationary.size(), 0.0), idle_n_(spec.stationary.size(), 0) {
+  for (const auto& s : spec.stationary) {
+    StationaryMetrics sm;
+    sm.id = s.id;
+    sm.worst_slack = s.deadline;
+    m_.stationary.push_back(sm);
+  }
+  m_.worst_slack = m_.stationary.empty() ? 0.0 : m_.stationary.front().worst_slack;
+  for (const auto& s : m_.stationary) m_.worst_slack = std::min(m_.worst_slack, s.worst_slack);
+  for (const auto& a : spec.mobile) agents_[a.id].id = a.id;
+}
+
+void MetricsAccumulator::Add(const Envelope& e) {
+  ++m_.samples;
+  if (const auto* c = std::get_if<Clock>(&e.payload)) {
+    m_.steps = std::max<std::uint64_t>(m_.steps, c->step + 1);
+  } else if (const auto* w = std::get_if<WorldState>(&e.payload)) {
+    m_.mission_time = std::max(m_.mission_time, w->time);
+    for (std::size_t i = 0; i < w->slack.size() && i < m_.stationary.size(); ++i) {
+      const double idle = spec_.stationary[i].deadline - w->slack[i];
+      idle_sum_[i] += idle;
+      ++idle_n_[i];
+      m_.stationary[i].idle_max = std::max(m_.stationary[i].idle_max, idle);
+      m_.stationary[i].worst_slack = std::min(m_.stationary[i].worst_slack, w->slack[i]);
+    }
+  } else if (const auto* ev = std::get_if<MissionEvent>(&e.payload)) {
+    const int i = ev->node > 0 ? spec_.StationaryIndex(static_cast<std::uint32_t>(ev->node)) : -1;
+    if (ev->kind == EventKind::kVisit && i >= 0) {
+      auto& s = m_.stationary[static_cast<std::size_t>(i)];
+      ++s.visits;
+      s.idle_max = std::max(s.idle_max, ev->value);
+      s.worst_slack = std::min(s.worst_slack, ev->slack);
+    } else if (ev->kind == EventKind::kDeadlineMissed && i >= 0) {
+      ++m_.stationary[static_cast<std::size_t>(i)].missed;
+      ++m_.missed_deadlines;
+    }
+  } else if (const auto* a = std::get_if<AgentState>(&e.payload)) {
+    auto& am = agents_[a->agent];
+    am.id = a->agent;
+    am.fuel_used = a->fuel_used;
+    am.distance = a->distance;
+    am.refuels = a->refuels;
+    am.out_of_fuel = a->out_of_fuel;
+  }
+}
+
+RunMetrics MetricsAccumulator::Result() const {
+  RunMetrics r = m_;
+  for (std::size_t i = 0; i < r.stationary.size(); ++i) {
+    r.stationary[i].idle_mean = idle_n_[i] ? idle_sum_[i] / static_cast<double>(idle_n_[i]) : 0.0;
+    r.worst_slack = std::min(r.worst_slack, r.stationary[i].worst_slack);
+  }
+  for (const auto& [id, a] : agents_) r.agents.push_back(a);
+  return r;
+}
+
+}  // namespace vigil::sim

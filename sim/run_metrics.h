@@ -1,0 +1,58 @@
+#pragma once
+/// \file
+/// The metrics of a run, computed from its samples (live, or read back from a recording): missed
+/// deadlines, worst slack, per-stationary-agent idleness (time since the last visit, sampled every
+/// step: mean and max, as patrolling_sim reports it), visits, fuel used, refuels.
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "sim/envelope.h"
+#include "sim/mission_spec.h"
+
+namespace vigil::sim {
+
+struct StationaryMetrics {
+  std::uint32_t id = 0;
+  std::uint32_t visits = 0;
+  double idle_mean = 0.0, idle_max = 0.0;
+  double worst_slack = 0.0;
+  std::uint32_t missed = 0;
+};
+
+struct AgentMetrics {
+  std::uint32_t id = 0;
+  double fuel_used = 0.0, distance = 0.0;
+  std::uint32_t refuels = 0;
+  bool out_of_fuel = false;
+};
+
+struct RunMetrics {
+  std::uint64_t steps = 0;
+  double mission_time = 0.0;  ///< last simulated time seen
+  std::uint32_t missed_deadlines = 0;
+  double worst_slack = 0.0;
+  std::vector<StationaryMetrics> stationary;
+  std::vector<AgentMetrics> agents;
+  std::uint64_t samples = 0;
+
+  bool AllVisited() const;
+};
+
+class MetricsAccumulator {
+ public:
+  explicit MetricsAccumulator(const MissionSpec& spec);
+  void Add(const Envelope& e);
+  RunMetrics Result() const;
+
+ private:
+  const MissionSpec& spec_;
+  RunMetrics m_;
+  std::vector<double> idle_sum_;
+  std::vector<std::uint64_t> idle_n_;
+  std::map<std::uint32_t, AgentMetrics> agents_;
+};
+
+}  // namespace vigil::sim

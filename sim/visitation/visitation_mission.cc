@@ -1,0 +1,63 @@
+#include "sim/visitation/visitation_mission.h"
+
+#include <set>
+
+#include "sim/visitation/next_destination.h"
+
+namespace vigil::sim {
+
+std::vector<AgentCommand> VisitationCoordinator::Decide(
+    const Knowledge& k, const std::vector<std::uint32_t>& deciding) {
+  std::vector<AgentCommand> commands;
+  // Claims: where teammates fly to, or stay at.
+  std::set<std::int32_t> claimed;
+  std::set<std::uint32_t> pending(deciding.begin(), deciding.end());
+  for (const auto& [id, s] : k.agents) {
+    if (pending.count(id)) continue;
+    if (s.destination > 0)
+      claimed.insert(s.destination);
+    else if (s.at > 0)
+      claimed.insert(s.at);
+  }
+  for (const std::uint32_t id : deciding) {
+    const auto it = k.agents.find(id);
+    const MobileSpec* m = spec_.Mobile(id);
+    if (it == k.agents.end() || m == nullptr) continue;
+    const AgentState& s = it->second;
+    ChoiceState c;
+    c.position = Point2(s.x, s.y);
+    c.current = s.at > 0 ? spec_.StationaryIndex(static_cast<std::uint32_t>(s.at)) : -1;
+    c.speed = m->speed;
+    for (std::size_t i = 0; i < spec_.stationary.size(); ++i) {
+      c.objects.push_back(spec_.stationary[i].position);
+      c.deadlines.push_back(spec_.stationary[i].deadline);
+      c.slack.push_back(k.Slack(i));
+      c.excluded.push_back(claimed.count(static_cast<std::int32_t>(spec_.stationary[i].id)) > 0);
+    }
+    const int choice = NextDestination(spec_.runtime.heuristic, c);
+    if (choice < 0) continue;  // every object is claimed: wait here a step
+    std::int32_t dest =
+        static_cast<std::int32_t>(spec_.stationary[static_cast<std::size_t>(choice)].id);
+    if (m->fuel_capacity > 0 && spec_.has_base && s.at != kBaseNode) {
+      // Fuel guard: reach the choice and then the base with the reserve left (§3.3.1 refuelling).
+      const Point2 target = spec_.NodePosition(dest);
+      const double need = ((target - c.position).norm() + (spec_.base - target).norm()) / m->speed *
+                              m->consumption_rate +
+                          spec_.runtime.fuel_reserve;
+      if (s.fuel < need) dest = kBaseNode;
+    }
+    if (dest > 0) claimed.insert(dest);
+    commands.push_back(AgentCommand{id, dest, 0});
+  }
+  return commands;
+}
+
+std::unique_ptr<Coordinator> VisitationMission::MakeCoordinator(const MissionSpec& spec) const {
+  return std::make_unique<VisitationCoordinator>(spec);
+}
+
+Validation VisitationMission::Validate(const MissionSpec& spec) const {
+  return ValidateHeuristic(spec.runtime.heuristic);
+}
+
+}  // namespace vigil::sim

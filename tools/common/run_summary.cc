@@ -1,0 +1,138 @@
+#include "tools/common/run_summary.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <iomanip>
+#include <sstream>
+
+#include "scenario.pb.h"
+#include "services/convert/recording_convert.h"
+#include "services/convert/runtime_convert.h"
+#include "services/io/json_message.h"
+#include "tools/common/output.h"
+
+namespace vigil::runsum {
+
+sim::MissionSpec SpecOfRecording(const io::Recording& rec, const std::string& path) {
+  pb::Scenario sc;
+  io::ParseJsonMessage(rec.header.scenario_json(), path + " (embedded scenario)", &sc);
+  sc.mutable_runtime()->set_variant(rec.header.variant());
+  return convert::ToMissionSpec(sc, path + " (embedded scenario)");
+}
+
+sim::RunMetrics MetricsOfRecording(const io::Recording& rec, const sim::MissionSpec& spec) {
+  sim::MetricsAccumulator acc(spec);
+  sim::Envelope e;
+  for (const auto& r : rec.records)
+    if (convert::FromRecord(r, &e)) acc.Add(e);
+  return acc.Result();
+}
+
+namespace {
+std::string Fixed(double v, int p = 3) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(p) << v;
+  return s.str();
+}
+std::string EndText(const io::Recording& rec) {
+  if (rec.has_end) return rec.end.reason();
+  return rec.torn ? "no end record (torn tail at byte " + std::to_string(rec.torn_at) + ")"
+                  : "no end record (logger stopped early)";
+}
+}  // namespace
+
+void PrintSummary(std::ostream& os, const sim::MissionSpec& spec, const sim::RunMetrics& m,
+                  const io::Recording& rec, const Timing& t) {
+  double fuel = 0.0;
+  std::uint32_t refuels = 0;
+  for (const auto& a : m.agents) fuel += a.fuel_used, refuels += a.refuels;
+  os << "run: " << spec.name << " (" << rec.header.mission() << ", " << rec.header.variant() << ", "
+     << rec.header.transport() << ", seed " << spec.seed << ")\n"
+     << "  ended:            " << EndText(rec) << " after " << m.steps
+     << " steps, t = " << Fixed(m.mission_time) << "\n"
+     << "  missed deadlines: " << m.missed_deadlines << "\n"
+     << "  worst slack:      " << Fixed(m.worst_slack) << "\n"
+     << "  fuel used:        " << Fixed(fuel) << "   refuels: " << refuels << "\n";
+  if (t.wall_seconds > 0)
+    os << "  wall time:        " << Fixed(t.wall_seconds)
+       << " s   steps/s: " << Fixed(static_cast<double>(t.steps) / t.wall_seconds, 1) << "\n";
+  os << "  stationary  visits  idle_mean  idle_max  worst_slack  missed\n";
+  for (const auto& s : m.stationary) {
+    char line[160];
+    std::snprintf(line, sizeof line, "  %10u  %6u  %9.3f  %8.3f  %11.3f  %6u\n", s.id, s.visits,
+                  s.idle_mean, s.idle_max, s.worst_slack, s.missed);
+    os << line;
+  }
+  os << "  agent  distance  fuel_used  refuels  out_of_fuel\n";
+  for (const auto& a : m.agents) {
+    char line[160];
+    std::snprintf(line, sizeof line, "  %5u  %8.3f  %9.3f  %7u  %s\n", a.id, a.distance,
+                  a.fuel_used, a.refuels, a.out_of_fuel ? "yes" : "no");
+    os << line;
+  }
+}
+
+nlohmann::json SummaryJson(const sim::MissionSpec& spec, const sim::RunMetrics& m,
+                           const io::Recording& rec, const Timing& t) {
+  nlohmann::json j;
+  double fuel = 0.0;
+  std::uint32_t refuels = 0;
+  for (const auto& a : m.agents) fuel += a.fuel_used, refuels += a.refuels;
+  j["scenario"] = spec.name;
+  j["variant"] = rec.header.variant();
+  j["transport"] = rec.header.transport();
+  j["seed"] = spec.seed;
+  j["ended"] = EndText(rec);
+  j["complete"] = rec.has_end && rec.end.reason() == "completed";
+  j["steps"] = m.steps;
+  j["mission_time"] = m.mission_time;
+  j["missed_deadlines"] = m.missed_deadlines;
+  j["worst_slack"] = m.worst_slack;
+  j["fuel_used"] = fuel;
+  j["refuels"] = refuels;
+  j["all_visited"] = m.AllVisited();
+  j["wall_seconds"] = t.wall_seconds;
+  j["steps_per_second"] = t.wall_seconds > 0 ? static_cast<double>(t.steps) / t.wall_seconds : 0.0;
+  for (const auto& s : m.stationary)
+    j["stationary"].push_back({{"id", s.id},
+                               {"visits", s.visits},
+                               {"idle_mean", s.idle_mean},
+                               {"idle_max", s.idle_max},
+                               {"worst_slack", s.worst_slack},
+                               {"missed", s.missed}});
+  for (const auto& a : m.agents)
+    j["agents"].push_back({{"id", a.id},
+                           {"distance", a.distance},
+                           {"fuel_used", a.fuel_used},
+                           {"refuels", a.refuels},
+                           {"out_of_fuel", a.out_of_fuel}});
+  return j;
+}
+
+void WriteManifest(const std::string& dir, const std::string& scenario_path,
+                   const pb::RecordingHeader& header,
+                   const std::vector<std::pair<std::string, std::string>>& processes,
+                   const nlohmann::json& outcome) {
+  nlohmann::json j;
+  j["scenario"] = scenario_path;
+  j["scenario_sha256"] = header.scenario_sha256();
+  j["seed"] = header.seed();
+  j["variant"] = header.variant();
+  j["mission"] = header.mission();
+  j["transport"] = header.transport();
+  j["build_revision"] = header.build_revision();
+  j["recording"] = "run.vrec";
+  for (const auto& [name, cmd] : processes)
+    j["processes"].push_back({{"name", name}, {"command", cmd}});
+  j["outcome"] = outcome;
+  j["success"] = outcome.value("success", false);
+  out::WriteJson(dir + "/manifest.json", j);
+}
+
+void MakeDirs(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw std::runtime_error(dir + ": cannot create directory: " + ec.message());
+}
+
+}  // namespace vigil::runsum

@@ -1,0 +1,85 @@
+// `vigil run SCENARIO --in-process`: the runtime's components in one process, lock-step, wired by
+// the in-memory bus; writes DIR/run.vrec and DIR/manifest.json and prints the summary.
+#include <atomic>
+#include <csignal>
+#include <iostream>
+
+#include "services/convert/runtime_convert.h"
+#include "services/io/input_error.h"
+#include "services/io/recording.h"
+#include "sim/in_process_runner.h"
+#include "sim/process_plan.h"
+#include "tools/common/cli.h"
+#include "tools/common/output.h"
+#include "tools/common/progress.h"
+#include "tools/common/run_summary.h"
+#include "tools/vigil/command.h"
+
+namespace vigil::cmd {
+namespace {
+
+std::atomic<bool> g_stop{false};
+void OnSignal(int) { g_stop.store(true); }
+
+int RunCommand(const std::vector<std::string>& args) {
+  cli::ArgParser p("vigil run", "fly a runtime mission in one process (lock-step, in-memory bus)");
+  std::string scenario, variant, out_dir = "out/run", json_path;
+  bool in_process = false, quiet = false;
+  double mission_time = 0;
+  p.Positional("SCENARIO", "scenario file (JSON)", &scenario);
+  p.Switch("in-process",
+           "run every component in this process (the only mode of `run`; see `vigil launch`)",
+           &in_process);
+  p.Option("variant", "central | decentralized (default: the scenario's)", &variant);
+  p.Choices("variant", {"central", "decentralized"});
+  p.Option("out", "output directory (run.vrec, manifest.json)", &out_dir);
+  p.Option("mission-time", "override runtime.mission_time", &mission_time);
+  p.Option("json", "write the summary as JSON", &json_path);
+  p.Switch("quiet", "no progress", &quiet);
+  p.Parse(args);
+  if (p.help_requested()) {
+    std::cout << p.Usage();
+    return 0;
+  }
+  if (!in_process)
+    throw cli::UsageError("vigil run needs --in-process (a DDS process set is `vigil launch`)");
+  std::string json_text;
+  sim::MissionSpec spec = convert::LoadMissionSpec(scenario, &json_text);
+  if (!variant.empty()) sim::ParseVariant(variant, &spec.runtime.variant);
+  if (mission_time > 0) spec.runtime.mission_time = mission_time;
+  if (auto e = spec.Validate()) throw io::InputError("--mission-time", *e);
+  runsum::MakeDirs(out_dir);
+  std::vector<std::string> names;
+  for (const auto& proc : sim::PlanProcesses(spec)) names.push_back(proc.name);
+  const auto header =
+      io::MakeRecordingHeader(spec, json_text, "in-process", names, out::BuildRevision());
+  const std::string vrec = out_dir + "/run.vrec";
+  sim::RunOutcome outcome;
+  {
+    io::RecordingWriter writer(vrec, header);
+    g_stop = false;
+    auto old_int = std::signal(SIGINT, OnSignal);
+    auto old_term = std::signal(SIGTERM, OnSignal);
+    Progress progress("run", spec.Steps() + 1, quiet);
+    outcome = sim::RunInProcess(spec, &writer, &g_stop, [&](std::uint64_t) { progress.Add(); });
+    progress.Finish();
+    std::signal(SIGINT, old_int);
+    std::signal(SIGTERM, old_term);
+  }
+  const io::Recording rec = io::ReadRecording(vrec);
+  const auto metrics = runsum::MetricsOfRecording(rec, spec);
+  const runsum::Timing timing{outcome.wall_seconds, outcome.steps};
+  runsum::PrintSummary(std::cout, spec, metrics, rec, timing);
+  auto summary = runsum::SummaryJson(spec, metrics, rec, timing);
+  summary["success"] = outcome.end_reason == "completed" && metrics.missed_deadlines == 0;
+  std::string cmdline = "vigil run";
+  for (const auto& a : args) cmdline += " " + a;
+  runsum::WriteManifest(out_dir, scenario, header, {{"vigil run (in-process)", cmdline}}, summary);
+  if (!json_path.empty()) out::WriteJson(json_path, summary);
+  std::cout << "recording: " << vrec << "\n";
+  return outcome.end_reason == "interrupted" ? 130 : 0;
+}
+
+}  // namespace
+VIGIL_COMMAND("run", "fly a runtime mission in one process, write a recording", &RunCommand);
+}  // namespace vigil::cmd
