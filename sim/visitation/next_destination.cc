@@ -1,28 +1,36 @@
 #include "sim/visitation/next_destination.h"
 
-#include <limits>
+#include "core/visitation/next_visit.h"
 
 namespace vigil::sim {
 
-std::vector<std::string> HeuristicNames() { return {"edf"}; }
-
 Validation ValidateHeuristic(const std::string& name) {
-  for (const auto& h : HeuristicNames())
-    if (h == name) return std::nullopt;
-  return FieldError{"runtime.heuristic", "one of: edf", name};
+  if (visitation::ParseHeuristic(name)) return std::nullopt;
+  return FieldError{"runtime.heuristic",
+                    "edf, mmK or msK with K in 1.." + std::to_string(visitation::kMaxDepth), name};
 }
 
-// Earliest deadline first (3.11) over the objects not claimed by teammates and not the current one
-// (3.7). Ties go to the lower index, so the choice is deterministic.
-// TODO(visit API): switch to core/visitation's decision call once it is on main.
-int NextDestination(const std::string& /*heuristic*/, const ChoiceState& s) {
-  int best = -1;
-  double best_slack = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < s.slack.size(); ++i) {
-    if (s.excluded[i] || static_cast<int>(i) == s.current) continue;
-    if (s.slack[i] < best_slack) best = static_cast<int>(i), best_slack = s.slack[i];
+// The §3.1.5 heuristics (core/visitation's DecideNextVisit) from the agent's actual position,
+// with teammates' claims excluded.
+int NextDestination(const std::string& heuristic, const ChoiceState& s) {
+  const auto h = visitation::ParseHeuristic(heuristic);
+  if (!h) return -1;
+  const auto n = static_cast<Eigen::Index>(s.objects.size());
+  visitation::NextVisitQuery q;
+  q.slack.resize(n);
+  q.deadlines.resize(n);
+  q.from_here.resize(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const auto u = static_cast<std::size_t>(i);
+    q.slack[i] = s.slack[u];
+    q.deadlines[i] = s.deadlines[u];
+    q.from_here[i] = (s.objects[u] - s.position).norm() / s.speed;
   }
-  return best;
+  q.travel = DistanceMatrix(s.objects) / s.speed;
+  q.current_object = s.current;
+  q.excluded = s.excluded;
+  const auto d = visitation::DecideNextVisit(q, *h);
+  return d.next ? *d.next : -1;
 }
 
 }  // namespace vigil::sim

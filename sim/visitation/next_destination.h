@@ -23,8 +23,7 @@ struct ChoiceState {
   std::vector<bool> excluded;     ///< claimed by a teammate
 };
 
-/// Heuristic names the runtime accepts (scenario `runtime.heuristic`).
-std::vector<std::string> HeuristicNames();
+/// Checks a heuristic name (scenario `runtime.heuristic`): edf, mmK, msK (core/visitation).
 Validation ValidateHeuristic(const std::string& name);
 
 /// Index of the next object, or -1 when every candidate is excluded.
