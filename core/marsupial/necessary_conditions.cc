@@ -379,7 +379,6 @@ NecessaryConditions EvaluateNecessaryConditions(const MarsupialProblem& problem,
     jump_check("recovery", "(5.60) delta beta", beta_node, Point2(pc[beta_node] - lam_rec),
                pc[beta_node], pp[K], false);
   }
-  (void)at_once;
   return nc;
 }
 
