@@ -26,7 +26,8 @@ void Progress::Add(std::uint64_t n) {
       last_print_ = now;
       Print(false);
     }
-  } else if (total_ > 0) {
+  } else if (total_ > 0 && now - start_ > std::chrono::seconds(1)) {
+    // Off a terminal, work that ends within a second prints nothing; longer work a line per 10 %.
     const int decile = static_cast<int>(10 * done_.load() / total_);
     if (decile > last_decile_) {
       last_decile_ = decile;
@@ -59,6 +60,9 @@ void Progress::Finish() {
   std::lock_guard<std::mutex> lock(mu_);
   if (finished_) return;
   finished_ = true;
+  // The closing line repeats the last one when nothing happened since; and short silent work
+  // (off a terminal, under a second) stays silent.
+  if (!tty_ && (ElapsedSeconds() < 1.0 || last_decile_ >= 10)) return;
   Print(true);
 }
 
