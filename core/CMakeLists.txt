@@ -5,3 +5,7 @@ add_library(vigil_core STATIC ${VIGIL_CORE_SOURCES})
 target_include_directories(vigil_core PUBLIC "${VIGIL_SOURCE_ROOT}")
 target_link_libraries(vigil_core PUBLIC Eigen3::Eigen NLopt::nlopt Threads::Threads)
 vigil_warnings(vigil_core)
+# COIN-OR Clp: the LP solver of the fuel purchase cross-check (core/fuel/fuel_purchase_lp.cc).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
+target_link_libraries(vigil_core PUBLIC PkgConfig::CLP)
