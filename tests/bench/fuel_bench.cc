@@ -3,6 +3,8 @@
 //   build/tests/vigil_bench --benchmark_filter=BM_Fuel
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+
 #include "core/common/rng.h"
 #include "core/fuel/tour_search.h"
 
@@ -12,9 +14,10 @@ using namespace vigil;
 using namespace vigil::fuel;
 
 /// A seeded instance whose deadlines allow a few rounds' worth of tours: objects and depots
-/// uniform in a 10 x 10 square, every deadline 1.3 x the nearest-neighbour round through all
-/// objects, endurance 0.7 x that round (so tours need one or two depot visits).
-FuelProblem BenchInstance(std::size_t n, std::size_t q) {
+/// uniform in a 10 x 10 square, every deadline `factor` x the nearest-neighbour round through all
+/// objects, endurance 0.7 x that round (at least 2.2 x the farthest distance to a depot) (so tours
+/// need one or two depot visits).
+FuelProblem BenchInstance(std::size_t n, std::size_t q, double factor) {
   Rng rng = MakeRng(20261213, n * 16 + q);
   FuelProblem p;
   for (std::size_t i = 0; i < n; ++i) {
@@ -26,10 +29,11 @@ FuelProblem BenchInstance(std::size_t n, std::size_t q) {
                         Point2(2 + 6 * Uniform01(rng), 2 + 6 * Uniform01(rng)),
                         1.0 + static_cast<double>(k)});
   }
-  std::vector<bool> done(n, false);
+  if (n == 0) return p;
+  std::vector<char> done(n, 0);
   std::size_t at = 0;
   double round = 0.0;
-  done[0] = true;
+  done[0] = 1;
   for (std::size_t step = 1; step < n; ++step) {
     std::size_t next = 0;
     double best = 1e300;
@@ -38,19 +42,37 @@ FuelProblem BenchInstance(std::size_t n, std::size_t q) {
       if (!done[j] && d < best) best = d, next = j;
     }
     round += best;
-    done[next] = true;
+    done[next] = 1;
     at = next;
   }
   round += (p.objects[at].position - p.objects[0].position).norm();
-  for (auto& o : p.objects) o.deadline = 1.3 * round;
-  p.vehicle = {1.0, 0.7 * round, 1.0, 0.7 * round};
+  // Endurance: 0.7 rounds, but at least 2.2 x the farthest object-to-nearest-depot distance (so
+  // no instance is infeasible by the one-line reason of SimpleInfeasibilityReason()).
+  double reach = 0.0;
+  for (const auto& o : p.objects) {
+    double nearest = 1e300;
+    for (const auto& d : p.depots) nearest = std::min(nearest, (d.position - o.position).norm());
+    reach = std::max(reach, nearest);
+  }
+  const double fuel = std::max(0.7 * round, 2.2 * reach);
+  for (auto& o : p.objects) o.deadline = factor * round;
+  p.vehicle = {1.0, fuel, 1.0, fuel};
   p.bounds.max_cycle_length = 0;
   return p;
 }
 
+/// The bench instance with the smallest deadline factor (1.1, 1.15, ...) that admits a tour, so
+/// every size measures a search that finds something.
+FuelProblem FeasibleInstance(std::size_t n, std::size_t q) {
+  for (double factor = 1.1;; factor += 0.05) {
+    FuelProblem p = BenchInstance(n, q, factor);
+    if (Solve(p, StopCondition::AfterWork(2000000)).best_tour || factor > 3.0) return p;
+  }
+}
+
 void RunSearch(benchmark::State& state, bool lookahead) {
-  FuelProblem p = BenchInstance(static_cast<std::size_t>(state.range(0)),
-                                static_cast<std::size_t>(state.range(1)));
+  FuelProblem p = FeasibleInstance(static_cast<std::size_t>(state.range(0)),
+                                   static_cast<std::size_t>(state.range(1)));
   p.bounds.lookahead = lookahead;
   FuelResult r;
   for (auto _ : state) {

@@ -153,7 +153,7 @@ void Plot(const FuelProblem& p, const PricedSchedule* best, const std::string& p
   if (!best || !best->replay) return;
 
   plot::Figure tl("mission state over two periods of " + Route(p, best->visits));
-  plot::Panel& sp = tl.AddPanel({"slack times x_i(t) (3.9)", "time", "slack"});
+  plot::Panel sp{"slack times x_i(t) (3.9)", "time", "slack"};
   for (std::size_t i = 0; i < p.n(); ++i) {
     plot::Series s{p.Label(static_cast<int>(i)), plot::Style::kLines};
     for (const auto& sample : best->replay->samples) {
@@ -162,7 +162,7 @@ void Plot(const FuelProblem& p, const PricedSchedule* best, const std::string& p
     }
     sp.series.push_back(s);
   }
-  plot::Panel& fp = tl.AddPanel({"fuel f(t) (3.23)", "time", "fuel"});
+  plot::Panel fp{"fuel f(t) (3.23)", "time", "fuel"};
   plot::Series f{"fuel", plot::Style::kLines};
   f.color = "#d62728";
   plot::Series cap{"capacity F", plot::Style::kLines};
@@ -175,8 +175,13 @@ void Plot(const FuelProblem& p, const PricedSchedule* best, const std::string& p
   cap.x = {0.0, best->replay->samples.back().time};
   cap.y = {p.vehicle.capacity, p.vehicle.capacity};
   fp.series = {f, cap};
+  sp.xmin = fp.xmin = 0.0;
+  sp.xmax = fp.xmax = best->replay->samples.back().time;
+  sp.ymin = 0.0;
   fp.ymin = 0.0;
   fp.ymax = p.vehicle.capacity * 1.1;
+  tl.AddPanel(std::move(sp));  // AddPanel returns a reference into a vector: fill panels first
+  tl.AddPanel(std::move(fp));
   tl.SetPanelSize(1000, 380);
   tl.Save(TimelinePath(path));
 }
@@ -233,6 +238,7 @@ int RunTours(const std::vector<std::string>& args) {
         progress.Add(now - reported);
         reported = now;
       });
+  progress.Add(result.tours.explored + result.cycles.explored - reported);
   progress.Finish();
 
   std::cout << "scenario: " << (sc.name.empty() ? scenario_path : sc.name) << " (" << p.n()
