@@ -12,7 +12,7 @@ namespace {
 
 /// Dead states compared per new state (newest first). Skipping older ones only weakens pruning
 /// (never the answer) and keeps each check bounded when millions of states are dead.
-constexpr std::size_t kDeadScan = 4096;
+constexpr std::size_t kDeadScan = 1024;
 
 struct Frame {
   int at = 0;
@@ -24,11 +24,13 @@ struct Frame {
 
 class Search {
  public:
-  Search(const VisitationProblem& p, const StopCondition& stop)
+  Search(const VisitationProblem& p, const StopCondition& stop,
+         const ExactSolver::ProgressFn& progress)
       : n_(p.size()),
         r_(p.Deadlines()),
         t_(p.TravelTimes()),
         stop_(stop),
+        progress_(progress),
         dead_(static_cast<std::size_t>(n_)) {}
 
   /// Returns the cycle segment (destinations, ending where it starts) or empty.
@@ -78,7 +80,9 @@ class Search {
         ++stats.nodes_pruned;
         continue;
       }
-      ++stats.nodes_expanded;
+      if (++stats.nodes_expanded % ExactSolver::kProgressEvery == 0 && progress_) {
+        progress_(stats.nodes_expanded);
+      }
       const std::vector<double> child = y;
       Push(l, l, child.data());
     }
@@ -144,6 +148,7 @@ class Search {
   Eigen::VectorXd r_;
   Eigen::MatrixXd t_;
   const StopCondition& stop_;
+  const ExactSolver::ProgressFn& progress_;
   std::vector<Frame> frames_;
   std::vector<double> store_;              ///< Slack vectors of the frames, flat.
   std::vector<std::vector<double>> dead_;  ///< Per position: dead slack vectors, flat.
@@ -166,7 +171,7 @@ VisitationResult ExactSolver::Solve(const VisitationProblem& problem,
   res.start = start;
   res.initial_slack = problem.Deadlines();
   bool exhausted = true;
-  Search search(problem, stop);
+  Search search(problem, stop, progress_);
   std::vector<int> segment = search.Run(start, res.stats, exhausted);
   auto finish = [&] {
     res.stats.wall_seconds =

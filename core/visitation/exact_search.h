@@ -20,18 +20,32 @@
 ///  - a state where some object cannot be reached directly before its slack runs out is dead
 ///    (the travel times are Euclidean, so no detour is faster).
 
+#include <cstdint>
+#include <functional>
+
 #include "core/visitation/visitation_solver.h"
 
 namespace vigil::visitation {
 
 class ExactSolver : public VisitationSolver {
  public:
+  /// Called with the number of states expanded so far, every kProgressEvery states (long proofs
+  /// of infeasibility take millions); the caller shows progress, the core does no I/O.
+  using ProgressFn = std::function<void(std::uint64_t states)>;
+  static constexpr std::uint64_t kProgressEvery = 4096;
+
+  ExactSolver() = default;
+  explicit ExactSolver(ProgressFn progress) : progress_(std::move(progress)) {}
+
   std::string Name() const override { return "exact"; }
   /// kOptimal with `regime` = {transient 0, the cycle from the start object} and `margin` = its
   /// least slack in the periodic regime; `steps` = one pass of the cycle from x(0). kInfeasible
   /// when the search is exhausted; kStopped when `stop` fired. stats: states expanded, pruned.
   VisitationResult Solve(const VisitationProblem& problem,
                          const StopCondition& stop) const override;
+
+ private:
+  ProgressFn progress_;
 };
 
 }  // namespace vigil::visitation

@@ -71,6 +71,24 @@ TEST(VisitCli, ExactSearchPrintsAFeasibleCycle) {
   EXPECT_NE(r.out.find("cycle: "), std::string::npos);
 }
 
+TEST(VisitCli, ExactSearchProvesInfeasibility) {
+  // Object 3 lies 100 away at speed 1 with a deadline of 50: no visit sequence can serve it.
+  test::ScratchDir dir;
+  test::WriteTextFile(dir.File("far.json"), R"({"stationary": [
+      {"id": 1, "position": {"x": 0, "y": 0}, "deadline": 50},
+      {"id": 2, "position": {"x": 10, "y": 0}, "deadline": 50},
+      {"id": 3, "position": {"x": 0, "y": 100}, "deadline": 50}],
+      "mobile": [{"id": 1, "speed": 1}]})");
+  const auto j = RunJson({"visit", dir.File("far.json"), "--exact"}, dir);
+  EXPECT_FALSE(j["success"].get<bool>());
+  EXPECT_EQ(j["status"], "infeasible");
+  EXPECT_TRUE(j["cycle"].empty());
+  // Every heuristic then fails too.
+  const auto h = RunJson({"visit", dir.File("far.json"), "--heuristic", "mm3"}, dir);
+  EXPECT_FALSE(h["success"].get<bool>());
+  EXPECT_FALSE(h["failure_step"].is_null());
+}
+
 TEST(VisitCli, HumanOutputNamesOutcomeAndPeriod) {
   const auto r = test::RunVigil({"visit", Scenario("C"), "--heuristic", "ms1"});
   ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -1,8 +1,11 @@
 // `vigil visit`: persistent visitation of stationary objects by one agent (seed §3.1).
 // Runs a heuristic (EDF, k-step max-min / max-sum) or the exact feasibility search on a scenario,
 // prints the outcome, and writes the slack-time trace (CSV), a plot like Figs. 3.1-3.4 and JSON.
+#include <atomic>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
+#include <memory>
 #include <sstream>
 
 #include "core/visitation/exact_search.h"
@@ -11,6 +14,7 @@
 #include "tools/common/cli.h"
 #include "tools/common/output.h"
 #include "tools/common/plot.h"
+#include "tools/common/progress.h"
 #include "tools/vigil/command.h"
 
 namespace vigil::cmd {
@@ -18,6 +22,27 @@ namespace {
 
 using visitation::VisitationProblem;
 using visitation::VisitationResult;
+
+std::atomic<bool> g_interrupted{false};
+void OnSignal(int) { g_interrupted = true; }
+
+/// SIGINT/SIGTERM set g_interrupted while alive (the solvers stop at their next poll).
+class InterruptGuard {
+ public:
+  InterruptGuard() {
+    g_interrupted = false;
+    old_int_ = std::signal(SIGINT, OnSignal);
+    old_term_ = std::signal(SIGTERM, OnSignal);
+  }
+  ~InterruptGuard() {
+    std::signal(SIGINT, old_int_);
+    std::signal(SIGTERM, old_term_);
+  }
+
+ private:
+  void (*old_int_)(int);
+  void (*old_term_)(int);
+};
 
 struct Options {
   std::string scenario, heuristic, csv, plot, json;
@@ -179,7 +204,7 @@ int RunVisit(const std::vector<std::string>& args) {
   parser.Switch("quiet", "print nothing (exit code and files only)", &o.quiet);
   parser.Parse(args);
   if (parser.help_requested()) {
-    std::printf("%s", parser.Usage().c_str());
+    std::printf("%s\n", parser.Usage().c_str());
     return 0;
   }
   convert::VisitationScenario sc = convert::LoadVisitationScenario(o.scenario);
@@ -204,19 +229,34 @@ int RunVisit(const std::vector<std::string>& args) {
   sim.horizon = sc.horizon;
 
   VisitationResult result, exact;
-  if (o.exact) {
-    const StopCondition stop = sc.exact_time_limit > 0
-                                   ? StopCondition::AfterSeconds(sc.exact_time_limit)
-                                   : StopCondition();
-    exact = visitation::ExactSolver().Solve(p, stop);
-    if (exact.status == SolveStatus::kOptimal) {
-      result = visitation::ReplayCycle(p, exact.regime->cycle, sim, StopCondition());
+  {
+    InterruptGuard guard;
+    const StopCondition interrupt = StopCondition::OnFlag(&g_interrupted);
+    if (o.exact) {
+      const StopCondition stop =
+          sc.exact_time_limit > 0 ? StopCondition::AfterSeconds(sc.exact_time_limit).And(interrupt)
+                                  : interrupt;
+      // Shown only once the search is long (the first callback comes after 4096 states).
+      std::unique_ptr<Progress> progress;
+      visitation::ExactSolver solver([&](std::uint64_t states) {
+        if (!progress) progress = std::make_unique<Progress>("exact search: states", 0, o.quiet);
+        progress->Add(states - progress->done());
+      });
+      exact = solver.Solve(p, stop);
+      if (progress) progress->Finish();
+      if (exact.status == SolveStatus::kOptimal) {
+        result = visitation::ReplayCycle(p, exact.regime->cycle, sim, interrupt);
+      } else {
+        result = exact;
+      }
+      result.solver = "exact";
     } else {
-      result = exact;
+      result = visitation::HeuristicSolver(sc.heuristic, sim).Solve(p, interrupt);
     }
-    result.solver = "exact";
-  } else {
-    result = visitation::HeuristicSolver(sc.heuristic, sim).Solve(p, StopCondition());
+  }
+  if (g_interrupted) {
+    std::fprintf(stderr, "vigil visit: interrupted; nothing written\n");
+    return 130;
   }
   const bool success = o.exact ? exact.status == SolveStatus::kOptimal : result.HasAnswer();
   const VisitationResult& head = o.exact ? exact : result;
