@@ -93,3 +93,23 @@ TEST(ShippedScenarioTies, TwoPricesTiesAreRotationsAndReversalsOfOneSchedule) {
 
 }  // namespace
 }  // namespace vigil::fuel
+
+namespace vigil::fuel {
+namespace {
+
+TEST(FuelStop, WorkBudgetCutsTheSearchAndKeepsTheBestSoFar) {
+  const auto sc =
+      convert::LoadFuelScenario(vigil::test::SourcePath("sim/scenarios/fuel-two-prices.json"));
+  const FuelResult r = Solve(sc.problem, StopCondition::AfterWork(120));
+  EXPECT_EQ(r.status, SolveStatus::kStopped);
+  EXPECT_TRUE(r.tours.cut);
+  EXPECT_NE(r.message.find("search cut"), std::string::npos) << r.message;
+  EXPECT_LE(r.tours.explored, 121u);
+  if (r.best_tour) {
+    EXPECT_TRUE(r.best_tour->replay.has_value());         // best so far is still replayed
+    EXPECT_GE(r.best_tour->cost_rate, 4.0 / 3.0 - 1e-9);  // and never beats the true optimum
+  }
+}
+
+}  // namespace
+}  // namespace vigil::fuel
