@@ -1,0 +1,259 @@
+#include "core/placement/solver.h"
+
+#include <algorithm>
+#include <bit>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+
+namespace vigil::placement {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+bool HasRepeat(const std::vector<int>& a) {
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (std::size_t j = i + 1; j < a.size(); ++j)
+      if (a[i] >= 0 && a[i] == a[j]) return true;
+  return false;
+}
+
+/// Advances `a` (digits in [0, m), last digit fastest) to the next tuple; false after the last.
+bool NextTuple(std::vector<int>& a, int m) {
+  for (std::size_t i = a.size(); i-- > 0;) {
+    if (++a[i] < m) return true;
+    a[i] = 0;
+  }
+  return false;
+}
+
+void Finish(const PlacementEvaluator& ev, PlacementResult& r, Clock::time_point t0) {
+  r.stats.wall_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  if (!r.assignment.empty()) r.value = ev.ValueOfCost(r.cost);
+}
+
+}  // namespace
+
+std::string SolverName(SolverKind s) {
+  switch (s) {
+    case SolverKind::kExhaustive:
+      return "exhaustive";
+    case SolverKind::kGreedy:
+      return "greedy";
+    case SolverKind::kKOpt:
+      return "kopt";
+  }
+  return "?";
+}
+
+namespace {
+
+/// Depth-first enumeration of every placement in lexicographic order (agent 0's location most
+/// significant), with the incremental cost; candidates that may beat or tie the best are
+/// re-evaluated exactly with Cost(), so rounding drift cannot decide a tie.
+struct Exhaustive {
+  const PlacementEvaluator& ev;
+  const StopCondition& stop;
+  std::size_t max_ties;
+  PlacementEvaluator::Incremental inc{ev};
+  std::vector<int> a;
+  std::vector<int> used;  // agents per location (no colocation)
+  PlacementResult r;
+  bool stopped = false;
+
+  void Visit(int j) {
+    const int g = ev.num_agents(), m = ev.num_locations();
+    const bool coloc = ev.problem().allow_colocation;
+    for (int l = 0; l < m && !stopped; ++l) {
+      if (!coloc && used[static_cast<std::size_t>(l)]) continue;
+      a[static_cast<std::size_t>(j)] = l;
+      inc.Add(j, l);
+      ++used[static_cast<std::size_t>(l)];
+      if (j + 1 < g) {
+        Visit(j + 1);
+      } else {
+        Leaf();
+      }
+      --used[static_cast<std::size_t>(l)];
+      inc.Remove(j, l);
+    }
+  }
+
+  void Leaf() {
+    ++r.stats.nodes_expanded;
+    const double approx = inc.cost();
+    const double slack = 1e-9 * std::max(1.0, std::abs(approx));
+    if (!r.assignment.empty() && approx > r.cost + slack) {
+      ++r.stats.nodes_pruned;
+    } else {
+      const double c = ev.Cost(a);
+      if (r.assignment.empty() || (c < r.cost && !ev.Tied(c, r.cost))) {
+        r.assignment = a;
+        r.cost = c;
+        info = ev.Information(a);
+        r.ties.assign(1, a);
+        r.tie_count = 1;
+      } else if (ev.Tied(c, r.cost)) {
+        ++r.tie_count;
+        if (r.ties.size() < max_ties) r.ties.push_back(a);
+        // Tie-break: more Fisher information, then the lexicographically first (found first).
+        const double i = ev.Information(a);
+        if (i > info && !ev.Tied(i, info)) r.assignment = a, r.cost = c, info = i;
+      }
+    }
+    // Charging the shared stop condition costs atomics: charge in batches of 256 placements.
+    if ((++unbilled & 255u) == 0 && stop.Charge(256)) stopped = true;
+  }
+  std::uint64_t unbilled = 0;
+  double info = 0.0;  // Fisher information of r.assignment
+};
+
+}  // namespace
+
+PlacementResult SolveExhaustive(const PlacementEvaluator& ev, const StopCondition& stop,
+                                std::size_t max_ties_listed) {
+  const auto t0 = Clock::now();
+  Exhaustive search{ev, stop, std::max<std::size_t>(1, max_ties_listed)};
+  search.a.assign(static_cast<std::size_t>(ev.num_agents()), -1);
+  search.used.assign(static_cast<std::size_t>(ev.num_locations()), 0);
+  search.Visit(0);
+  PlacementResult r = std::move(search.r);
+  if (search.stopped) {
+    r.status = SolveStatus::kStopped;
+    r.message = "stopped after " + std::to_string(r.stats.nodes_expanded) + " placements";
+  } else {
+    r.status = SolveStatus::kOptimal;
+    r.message = "all " + std::to_string(r.stats.nodes_expanded) + " placements evaluated; " +
+                std::to_string(r.tie_count) + (r.tie_count == 1 ? " optimum" : " tied optima");
+  }
+  r.stats.bound = r.cost;
+  Finish(ev, r, t0);
+  return r;
+}
+
+PlacementResult SolveGreedy(const PlacementEvaluator& ev, const StopCondition& stop) {
+  const auto t0 = Clock::now();
+  const int g = ev.num_agents(), m = ev.num_locations();
+  const bool coloc = ev.problem().allow_colocation;
+  std::vector<int> order(static_cast<std::size_t>(g));
+  std::iota(order.begin(), order.end(), 0);
+  const auto& var = ev.problem().variances;
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return var[static_cast<std::size_t>(a)] < var[static_cast<std::size_t>(b)];
+  });
+  PlacementResult r;
+  std::vector<int> a(static_cast<std::size_t>(g), -1);
+  for (int j : order) {
+    int best = -1;
+    double best_cost = 0.0;
+    for (int l = 0; l < m; ++l) {
+      if (!coloc && std::find(a.begin(), a.end(), l) != a.end()) continue;
+      a[static_cast<std::size_t>(j)] = l;
+      const double c = ev.Cost(a);
+      ++r.stats.nodes_expanded;
+      if (best < 0 || (c < best_cost && !ev.Tied(c, best_cost))) best = l, best_cost = c;
+    }
+    a[static_cast<std::size_t>(j)] = best;
+    r.cost = best_cost;
+    if (stop.ShouldStop()) {
+      r.status = SolveStatus::kStopped;
+      r.message = "stopped before every agent was placed";
+      Finish(ev, r, t0);
+      return r;
+    }
+  }
+  r.assignment = a;
+  r.status = SolveStatus::kFeasible;
+  r.message = "greedy: agents placed in ascending variance, each at its best location";
+  Finish(ev, r, t0);
+  return r;
+}
+
+PlacementResult SolveKOpt(const PlacementEvaluator& ev, std::vector<int> start, int k,
+                          const StopCondition& stop) {
+  const auto t0 = Clock::now();
+  const int g = ev.num_agents(), m = ev.num_locations();
+  const bool coloc = ev.problem().allow_colocation;
+  PlacementResult r;
+  bool start_ok = static_cast<int>(start.size()) == g && k >= 1;
+  for (int l : start) start_ok = start_ok && l >= 0 && l < m;
+  if (start_ok && !coloc && HasRepeat(start)) start_ok = false;
+  if (!start_ok) {
+    r.status = SolveStatus::kInvalid;
+    r.message = "k-opt needs k >= 1 and a start placement with one location per agent";
+    return r;
+  }
+  k = std::min(k, g);
+  std::vector<int> cur = std::move(start);
+  double cur_cost = ev.Cost(cur);
+  int moves = 0;
+  bool stopped = false;
+  for (;;) {
+    std::vector<int> best;
+    double best_cost = cur_cost;
+    std::vector<int> trial = cur;
+    for (std::uint32_t sub = 1; sub < (1u << g) && !stopped; ++sub) {
+      const int size = std::popcount(sub);
+      if (size > k) continue;
+      std::vector<int> who;
+      for (int j = 0; j < g; ++j)
+        if (sub & (1u << j)) who.push_back(j);
+      std::vector<int> digits(who.size(), 0);
+      do {
+        bool changed_all = true;  // moves where some agent stays are smaller moves, tried already
+        for (std::size_t q = 0; q < who.size(); ++q) {
+          trial[static_cast<std::size_t>(who[q])] = digits[q];
+          changed_all = changed_all && digits[q] != cur[static_cast<std::size_t>(who[q])];
+        }
+        if (!changed_all || (!coloc && HasRepeat(trial))) continue;
+        const double c = ev.Cost(trial);
+        ++r.stats.nodes_expanded;
+        if (c < best_cost && !ev.Tied(c, best_cost)) best = trial, best_cost = c;
+        if (stop.Charge()) {
+          stopped = true;
+          break;
+        }
+      } while (NextTuple(digits, m));
+      for (int j : who) trial[static_cast<std::size_t>(j)] = cur[static_cast<std::size_t>(j)];
+    }
+    if (best.empty() || stopped) {
+      if (!best.empty()) cur = best, cur_cost = best_cost, ++moves;
+      break;
+    }
+    cur = std::move(best);
+    cur_cost = best_cost;
+    ++moves;
+  }
+  r.assignment = cur;
+  r.cost = cur_cost;
+  r.status = stopped ? SolveStatus::kStopped : SolveStatus::kFeasible;
+  r.message = std::to_string(k) + "-opt: " + std::to_string(moves) + " improving moves" +
+              (stopped ? ", stopped" : ", local optimum");
+  Finish(ev, r, t0);
+  return r;
+}
+
+PlacementResult SolvePlacement(const PlacementProblem& problem, const SolverOptions& options,
+                               const StopCondition& stop) {
+  if (auto e = problem.Validate()) {
+    PlacementResult r;
+    r.status = SolveStatus::kInvalid;
+    r.message = e->ToString();
+    return r;
+  }
+  const PlacementEvaluator ev(problem);
+  switch (options.kind) {
+    case SolverKind::kExhaustive:
+      return SolveExhaustive(ev, stop, options.max_ties_listed);
+    case SolverKind::kGreedy:
+      return SolveGreedy(ev, stop);
+    case SolverKind::kKOpt: {
+      std::vector<int> start = options.start;
+      if (start.empty()) start = SolveGreedy(ev, StopCondition()).assignment;
+      return SolveKOpt(ev, std::move(start), options.k, stop);
+    }
+  }
+  return {};
+}
+
+}  // namespace vigil::placement

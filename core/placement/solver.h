@@ -1,0 +1,59 @@
+#pragma once
+/// \file
+/// One placement interface (§4.4.2) over three solvers, each taking a StopCondition:
+///   - exhaustive: every placement of the g agents on the locations (with colocation, (n+|E|)^g
+///     candidates); exact; reports every placement tied with the optimum;
+///   - greedy: agents in ascending variance, each put where it lowers the cost most given the
+///     agents already placed (the seed's greedy for Fisher without colocation, exact there by
+///     Propositions 4.4.1/4.4.2 and the rearrangement inequality);
+///   - k-opt: from a start placement, repeatedly apply the best move of up to k agents to other
+///     locations (k = 1: the seed's "switch a 1 and a 0" 2-opt) until no move improves.
+/// Ties: costs within the problem's tie tolerance are equal. Among equal placements the exhaustive
+/// solver returns the one with the most Fisher information (4.34) (so Theorem 4.4.4's inclusion
+/// shows as identical one-agent placements even when misclassification scores tie), then the
+/// lexicographically smallest assignment vector (agent 1's location first, locations numbered
+/// nodes then edges). Greedy and k-opt keep the first best move found in that order.
+
+#include <cstdint>
+#include <vector>
+
+#include "core/common/solve_status.h"
+#include "core/common/stop_condition.h"
+#include "core/placement/objective.h"
+
+namespace vigil::placement {
+
+enum class SolverKind { kExhaustive, kGreedy, kKOpt };
+
+/// "exhaustive", "greedy", "kopt".
+std::string SolverName(SolverKind s);
+
+struct SolverOptions {
+  SolverKind kind = SolverKind::kExhaustive;
+  int k = 2;               ///< k-opt: most agents moved in one move (>= 1)
+  std::vector<int> start;  ///< k-opt start (one location per agent); empty = the greedy placement
+  std::size_t max_ties_listed = 64;  ///< exhaustive: how many tied optima to keep in `ties`
+};
+
+struct PlacementResult : SolveSummary {
+  std::vector<int> assignment;  ///< location index of each agent
+  double cost = 0.0;            ///< the minimised cost (PlacementEvaluator::Cost)
+  double value = 0.0;           ///< the objective's own value (Fisher information, P_m, penalty)
+  /// Exhaustive only: placements tied with the optimum (`assignment` is one of them), the first
+  /// SolverOptions::max_ties_listed in lexicographic order; `tie_count` counts all of them.
+  std::vector<std::vector<int>> ties;
+  std::uint64_t tie_count = 0;
+};
+
+/// Validates, builds the evaluator and runs the chosen solver.
+PlacementResult SolvePlacement(const PlacementProblem& problem, const SolverOptions& options,
+                               const StopCondition& stop);
+
+/// The solvers on a prebuilt evaluator (used by the Monte Carlo study to share one model).
+PlacementResult SolveExhaustive(const PlacementEvaluator& ev, const StopCondition& stop,
+                                std::size_t max_ties_listed = 64);
+PlacementResult SolveGreedy(const PlacementEvaluator& ev, const StopCondition& stop);
+PlacementResult SolveKOpt(const PlacementEvaluator& ev, std::vector<int> start, int k,
+                          const StopCondition& stop);
+
+}  // namespace vigil::placement
