@@ -179,7 +179,8 @@ void PrintScheme(const Scheme& s, SolverKind solver, const std::vector<double>& 
   }
   if (s.result.tie_count > 1) {
     std::printf(
-        "  tied optima (within the tolerance %g): %llu; the lexicographically first is shown\n",
+        "  tied optima (within the tolerance %g): %llu; shown: the most Fisher information, then "
+        "the lexicographically first\n",
         in.problem.tie_tolerance, static_cast<unsigned long long>(s.result.tie_count));
     for (std::size_t t = 0; t < s.result.ties.size() && t < 5; ++t) {
       std::string line;
