@@ -197,7 +197,8 @@ int RunTours(const std::vector<std::string>& args) {
   ap.Positional("SCENARIO",
                 "scenario JSON (stationary[], depots[] with price, mobile[0] with fuel)",
                 &scenario_path);
-  ap.Option("max-tours", "stop the tour search after N tours (0 = scenario's fuel.max_tours)",
+  ap.Option("max-tours",
+            "stop the tour search after N tours (0 = no limit; absent = scenario's fuel.max_tours)",
             &max_tours);
   ap.Option("time-budget", "seconds for the searches (negative = scenario's fuel.time_budget)",
             &budget);
