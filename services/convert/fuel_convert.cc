@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "services/convert/sensor_entries.h"
 #include "services/io/input_error.h"
 #include "services/io/json_message.h"
 
@@ -11,7 +12,9 @@ FuelScenario FuelScenarioFromProto(const pb::Scenario& s, const std::string& fil
   FuelScenario out;
   out.name = s.name();
   auto& p = out.problem;
-  for (const auto& o : s.stationary()) {
+  const auto sensors = SensorEntries(s);  // road junctions carry no sensor: not visited
+  for (const auto& entry : sensors) {
+    const auto& o = *entry.agent;
     p.objects.push_back(
         {o.id(), o.name(), Point2(o.position().x(), o.position().y()), o.deadline()});
   }
@@ -44,7 +47,7 @@ FuelScenario FuelScenarioFromProto(const pb::Scenario& s, const std::string& fil
                               : f.max_cycle_length() > 0 ? f.max_cycle_length()
                                                          : p.objects.size() + p.depots.size() + 2;
   p.bounds.lookahead = !f.seed_pruning_only();
-  if (auto e = p.Validate()) throw io::InputError(file, *e);
+  if (auto e = p.Validate()) throw io::InputError(file, ToFileIndex(*e, sensors));
   return out;
 }
 

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "scenario.pb.h"
+#include "services/convert/sensor_entries.h"
 #include "services/io/input_error.h"
 #include "services/io/json_message.h"
 
@@ -13,7 +14,9 @@ VisitationScenario ToVisitationScenario(const pb::Scenario& scenario, const std:
   VisitationScenario out;
   out.name =
       scenario.name().empty() ? std::filesystem::path(file).stem().string() : scenario.name();
-  for (const auto& s : scenario.stationary()) {
+  const auto sensors = SensorEntries(scenario);  // road junctions carry no sensor: not visited
+  for (const auto& entry : sensors) {
+    const auto& s = *entry.agent;
     visitation::VisitObject o;
     o.id = s.id();
     o.name = s.name();
@@ -27,7 +30,7 @@ VisitationScenario ToVisitationScenario(const pb::Scenario& scenario, const std:
   }
   out.problem.speed = scenario.mobile(0).speed();
   out.problem.start_id = scenario.mobile(0).start_stationary();
-  if (auto e = out.problem.Validate()) throw io::InputError(file, *e);
+  if (auto e = out.problem.Validate()) throw io::InputError(file, ToFileIndex(*e, sensors));
 
   const auto& v = scenario.visitation();
   const std::string name = v.heuristic().empty() ? "mm2" : v.heuristic();

@@ -4,6 +4,7 @@
 /// with the data inline and runs it. One Figure holds one or more panels stacked vertically.
 /// The output format follows the file extension (.png or .svg). Writing is atomic.
 
+#include <deque>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,7 @@ struct Panel {
 class Figure {
  public:
   explicit Figure(std::string title = "") : title_(std::move(title)) {}
+  /// Appends a panel and returns it for filling; the reference stays valid after later AddPanel.
   Panel& AddPanel(Panel panel = {});
   /// Pixel size of one panel (the image is width x panels*height).
   void SetPanelSize(int width, int height) { width_ = width, height_ = height; }
@@ -58,7 +60,7 @@ class Figure {
 
  private:
   std::string title_;
-  std::vector<Panel> panels_;
+  std::deque<Panel> panels_;  // deque: AddPanel references survive later insertions
   int width_ = 1100, height_ = 600;
 };
 

@@ -180,7 +180,7 @@ void Plot(const FuelProblem& p, const PricedSchedule* best, const std::string& p
   sp.ymin = 0.0;
   fp.ymin = 0.0;
   fp.ymax = p.vehicle.capacity * 1.1;
-  tl.AddPanel(std::move(sp));  // AddPanel returns a reference into a vector: fill panels first
+  tl.AddPanel(std::move(sp));
   tl.AddPanel(std::move(fp));
   tl.SetPanelSize(1000, 380);
   tl.Save(TimelinePath(path));
