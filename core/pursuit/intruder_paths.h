@@ -1,0 +1,92 @@
+#pragma once
+/// \file
+/// The intruder paths the central authority considers possible (seed Algorithm 3.6) and the
+/// interception probabilities computed on them (3.43-3.49).
+///
+/// Departures from the printed text (docs/seed-notes.md §3.3):
+/// - a branch's probability is the Markov conditional P(next | current), not 1/|Gamma| over the
+///   neighbours that survive pruning; pruned mass is removed and the surviving paths are
+///   renormalised (Bayes' rule on the empty queries), so the set always carries mass one;
+/// - (3.43) is the probability P(D / t_f <= V <= D / t_i) with windows measured from the
+///   detection time; (3.46)-(3.49) combine occurrences (a node passed twice, several loitering
+///   agents) as the probability of a union of speed intervals, never as a sum, so
+///   P_capture <= 1.
+
+#include <cstdint>
+#include <vector>
+
+#include "core/common/stop_condition.h"
+#include "core/pursuit/intruder_model.h"
+#include "core/pursuit/road_network.h"
+
+namespace vigil::pursuit {
+
+/// The latest detection the central authority knows: the intruder passed `node` at `time`.
+struct Detection {
+  int node = -1;
+  double time = 0.0;
+};
+
+/// A query of stationary agent `node` at `time` that reported no detection after the latest one.
+struct EmptyQuery {
+  int node = -1;
+  double time = 0.0;
+};
+
+/// One possible intruder path s from the detection node: s(1) = nodes[0].
+struct IntruderPath {
+  std::vector<int> nodes;
+  std::vector<double> distance;  ///< road distance from nodes[0] to nodes[b] (distance[0] = 0)
+  double probability = 0.0;      ///< P(S(a))
+};
+
+struct PathSet {
+  double origin_time = 0.0;  ///< detection time t_D: windows are measured from it
+  std::vector<IntruderPath> paths;
+  bool empty_queries_ignored = false;  ///< every branch contradicted the queries (see .cc)
+  bool truncated = false;              ///< cut by max_paths or the stop condition
+  double Mass() const;
+};
+
+struct PathOptions {
+  std::size_t max_paths = 200000;  ///< frontier paths are admitted as they are past this
+};
+
+/// Algorithm 3.6 from `detection` up to the absolute time `t_f` (a path is complete once its
+/// earliest arrival at its last node, at the maximum credible speed, is >= t_f, or it reaches
+/// the base). Branches that an empty query rules out (the intruder would have passed the queried
+/// node before the query even at the minimum credible speed) are dropped.
+PathSet GeneratePaths(const RoadNetwork& roads, const IntruderModel& model,
+                      const Detection& detection, const std::vector<EmptyQuery>& empty_queries,
+                      double t_f, const PathOptions& options = {}, const StopCondition& stop = {});
+
+/// Interception probabilities on a path set, indexed by node for speed.
+class InterceptionModel {
+ public:
+  InterceptionModel() = default;
+  InterceptionModel(const PathSet& paths, const SpeedDistribution& speed, int node_count);
+
+  bool empty() const { return path_probability_.empty(); }
+  /// (3.48): P(the intruder passes `node` in [t_i, t_f] before reaching the base), absolute times.
+  double PassProbability(int node, double t_i, double t_f) const;
+  /// (3.49): P(the intruder passes some node of `loitered` in [t_i, t_f]): the probability of the
+  /// union of the occurrences, at most one.
+  double CaptureProbability(const std::vector<int>& loitered, double t_i, double t_f) const;
+
+ private:
+  /// Occurrences of one node at one road distance from the detection, over every path through it
+  /// (paths share prefixes, so a node is usually reached at few distinct distances).
+  struct Group {
+    double distance = 0.0;
+    double mass = 0.0;       ///< sum of the probabilities of its paths
+    std::vector<int> paths;  ///< path indices (a path may appear in several groups)
+  };
+  double origin_ = 0.0;
+  double band_lo_ = 0.0, band_hi_ = 0.0;
+  SpeedDistribution speed_;
+  std::vector<double> path_probability_;
+  std::vector<std::vector<Group>> by_node_;  ///< sorted by distance
+  std::vector<char> repeats_;                ///< some path passes this node twice
+};
+
+}  // namespace vigil::pursuit

@@ -1,0 +1,203 @@
+#include "core/pursuit/local_search.h"
+
+#include <chrono>
+#include <limits>
+
+#include "core/common/rng.h"
+
+namespace vigil::pursuit {
+
+namespace {
+
+using Routes = std::vector<std::vector<int>>;
+
+struct Evaluation {
+  bool feasible = false;
+  double cost = std::numeric_limits<double>::infinity();
+  std::vector<TeamAction> plan;
+  std::vector<std::size_t> used;  // route entries consumed per agent
+  double end = 0.0;
+};
+
+class Evaluator {
+ public:
+  Evaluator(const PursuitProblem& p, const TeamState& root, const InterceptionModel& im)
+      : p_(p), root_(root), im_(im), t_end_(root.time + p.search_depth) {}
+
+  /// Replays `routes`; when `rng` is given, idle agents with an exhausted route draw a random
+  /// feasible team action instead (and the draw is appended to the routes).
+  Evaluation Run(Routes& routes, Rng* rng) const {
+    Evaluation e;
+    TeamState s = root_;
+    const int m = p_.agent_count();
+    std::vector<std::size_t> idx(static_cast<std::size_t>(m), 0);
+    double cost = 0.0;
+    while (s.time < t_end_ - kTimeEps) {
+      TeamAction action(static_cast<std::size_t>(m), kKeep);
+      if (rng != nullptr) {
+        const auto all = TeamActions(p_, s);
+        if (all.empty()) return e;
+        action = all[static_cast<std::size_t>(Uniform01(*rng) * static_cast<double>(all.size()))];
+        for (int j = 0; j < m; ++j) {
+          if (action[static_cast<std::size_t>(j)] != kKeep)
+            routes[static_cast<std::size_t>(j)].push_back(action[static_cast<std::size_t>(j)]);
+        }
+      } else {
+        std::vector<char> taken(static_cast<std::size_t>(p_.roads.node_count()), 0);
+        for (int j = 0; j < m; ++j) {
+          if (!IsIdle(s, j))
+            taken[static_cast<std::size_t>(s.agents[static_cast<std::size_t>(j)].node)] = 1;
+        }
+        for (int j = 0; j < m; ++j) {
+          if (!IsIdle(s, j)) continue;
+          const auto& route = routes[static_cast<std::size_t>(j)];
+          auto& k = idx[static_cast<std::size_t>(j)];
+          const int dest =
+              k < route.size() ? route[k++] : s.agents[static_cast<std::size_t>(j)].node;
+          action[static_cast<std::size_t>(j)] = dest;
+        }
+        for (int j = 0; j < m; ++j) {
+          const int dest = action[static_cast<std::size_t>(j)];
+          if (dest == kKeep || dest == p_.roads.base()) continue;
+          if (taken[static_cast<std::size_t>(dest)])
+            return e;  // two agents on one stationary agent
+          taken[static_cast<std::size_t>(dest)] = 1;
+        }
+        for (int j = 0; j < m; ++j) {
+          if (action[static_cast<std::size_t>(j)] == p_.roads.base() && !p_.FuelModelled() &&
+              s.agents[static_cast<std::size_t>(j)].node != p_.roads.base()) {
+            return e;
+          }
+        }
+      }
+      StepOutcome out = ApplyStep(p_, s, action, im_);
+      if (!out.feasible) return e;
+      cost += out.cost;
+      e.plan.push_back(std::move(action));
+      s = std::move(out.next);
+    }
+    e.feasible = true;
+    e.cost = cost;
+    e.end = s.time;
+    e.used = rng != nullptr ? std::vector<std::size_t>() : idx;
+    if (rng != nullptr) {
+      for (const auto& route : routes) e.used.push_back(route.size());
+    }
+    return e;
+  }
+
+ private:
+  const PursuitProblem& p_;
+  const TeamState& root_;
+  const InterceptionModel& im_;
+  double t_end_;
+};
+
+bool Better(const Evaluation& a, const Evaluation& b) {
+  if (!a.feasible) return false;
+  if (!b.feasible) return true;
+  return BetterPlan(a.cost, a.plan.front(), b.cost, b.plan.front());
+}
+
+}  // namespace
+
+PlanResult LocalSearch::Plan(const PursuitProblem& problem, const PlanRequest& request,
+                             const StopCondition& stop) const {
+  const auto start = std::chrono::steady_clock::now();
+  PlanResult r;
+  const InterceptionModel interception =
+      BuildInterception(problem, request, stop, &r.intruder_paths);
+  const Evaluator eval(problem, request.state, interception);
+  Rng rng = MakeRng(request.seed, 0x10ca15ea4c4ULL);
+  std::vector<int> options;
+  for (int i = 0; i < problem.stationary_count(); ++i) options.push_back(i);
+  if (problem.FuelModelled()) options.push_back(problem.roads.base());
+
+  Evaluation best;
+  bool stopped = false;
+  // Best of the k = 2 neighbourhood of `routes` (Hamming distance <= 2 over used entries).
+  auto neighbourhood = [&](const Routes& routes, const Evaluation& current, Routes* best_routes) {
+    Evaluation winner = current;
+    std::vector<std::pair<std::size_t, std::size_t>> entries;
+    for (std::size_t j = 0; j < routes.size(); ++j) {
+      for (std::size_t k = 0; k < current.used[j]; ++k) entries.emplace_back(j, k);
+    }
+    Routes work = routes;
+    auto consider = [&]() {
+      ++r.stats.nodes_expanded;
+      Evaluation e = eval.Run(work, nullptr);
+      if (!e.feasible) ++r.stats.nodes_pruned;
+      if (Better(e, winner)) {
+        winner = std::move(e);
+        *best_routes = work;
+      }
+      return stop.Charge();
+    };
+    for (std::size_t a = 0; a < entries.size() && !stopped; ++a) {
+      auto& ea = work[entries[a].first][entries[a].second];
+      const int orig_a = ea;
+      for (int oa : options) {
+        if (oa == orig_a) continue;
+        ea = oa;
+        if (consider()) stopped = true;
+        if (stopped) break;
+        for (std::size_t b = a + 1; b < entries.size() && !stopped; ++b) {
+          auto& eb = work[entries[b].first][entries[b].second];
+          const int orig_b = eb;
+          for (int ob : options) {
+            if (ob == orig_b) continue;
+            eb = ob;
+            if (consider()) {
+              stopped = true;
+              break;
+            }
+          }
+          eb = orig_b;
+        }
+      }
+      ea = orig_a;
+    }
+    return winner;
+  };
+
+  for (int init = 0; init < problem.local_search_init && !stopped; ++init) {
+    Routes routes(static_cast<std::size_t>(problem.agent_count()));
+    Evaluation kappa = eval.Run(routes, &rng);
+    ++r.stats.nodes_expanded;
+    if (!kappa.feasible) continue;
+    if (Better(kappa, best)) best = kappa;
+    for (int iter = 0;
+         !stopped && (problem.local_search_iter == 0 || iter < problem.local_search_iter); ++iter) {
+      Routes next_routes = routes;
+      Evaluation kappa2 = neighbourhood(routes, kappa, &next_routes);
+      if (!Better(kappa2, kappa)) break;  // converged: the best neighbour is kappa itself
+      kappa = std::move(kappa2);
+      routes = std::move(next_routes);
+      if (Better(kappa, best)) best = kappa;
+    }
+  }
+
+  if (best.feasible) {
+    r.action = best.plan.front();
+    r.plan = best.plan;
+    r.cost = best.cost;
+    r.plan_end = best.end;
+    r.status = stopped ? SolveStatus::kStopped : SolveStatus::kFeasible;
+    r.message = stopped ? "stop condition fired; best sequence so far" : "local search converged";
+  } else {
+    r.action.assign(request.state.agents.size(), kKeep);
+    for (int j = 0; j < static_cast<int>(r.action.size()); ++j) {
+      if (IsIdle(request.state, j))
+        r.action[static_cast<std::size_t>(j)] =
+            request.state.agents[static_cast<std::size_t>(j)].node;
+    }
+    r.status = stopped ? SolveStatus::kStopped : SolveStatus::kFailed;
+    r.message = "no feasible random sequence found";
+  }
+  r.stats.bound = r.cost;
+  r.stats.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+}  // namespace vigil::pursuit

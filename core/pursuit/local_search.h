@@ -1,0 +1,23 @@
+#pragma once
+/// \file
+/// `localSearch` (seed Algorithm 3.8), the baseline: search_init random feasible action sequences
+/// reaching t_search, each improved by moving to the best sequence of its k-neighbourhood (k = 2:
+/// every sequence that differs in at most two route entries) until the best neighbour is the
+/// sequence itself (search_iter = 0) or search_iter iterations.
+///
+/// A sequence is one route (list of destinations) per agent, replayed by the event dynamics; an
+/// agent whose route runs out loiters. A neighbour that puts two agents on one stationary agent
+/// is infeasible.
+
+#include "core/pursuit/planner.h"
+
+namespace vigil::pursuit {
+
+class LocalSearch final : public PursuitPlanner {
+ public:
+  std::string name() const override { return "local"; }
+  PlanResult Plan(const PursuitProblem& problem, const PlanRequest& request,
+                  const StopCondition& stop) const override;
+};
+
+}  // namespace vigil::pursuit

@@ -1,0 +1,59 @@
+#pragma once
+/// \file
+/// The one planner interface of the pursuit problem: a knowledge snapshot in, the team's next
+/// action out. Both `mobileAgentsAction` (Algorithm 3.7) and `localSearch` (Algorithm 3.8) sit
+/// behind it, so the mission loop, the sweeps and the DDS planner process are planner-agnostic.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/common/solve_status.h"
+#include "core/common/stop_condition.h"
+#include "core/pursuit/pursuit_problem.h"
+
+namespace vigil::pursuit {
+
+/// What the central authority knows when it decides (Algorithm 3.5, line 5-6): the team state,
+/// the latest non-stale detection (node < 0: none) and the recent empty queries.
+struct PlanRequest {
+  TeamState state;
+  Detection latest;
+  std::vector<EmptyQuery> empty_queries;
+  std::uint64_t seed = 0;  ///< randomness of randomised planners (localSearch)
+};
+
+struct PlanResult : SolveSummary {
+  TeamAction action;               ///< first team action (kKeep for agents in flight)
+  std::vector<TeamAction> plan;    ///< the whole minimal-cost sequence found
+  double cost = 0.0;               ///< its cost (3.53)
+  double plan_end = 0.0;           ///< tau at the end of the sequence
+  std::size_t intruder_paths = 0;  ///< |S| used
+};
+
+class PursuitPlanner {
+ public:
+  virtual ~PursuitPlanner() = default;
+  virtual std::string name() const = 0;
+  /// Returns an action for every idle agent whatever the stop condition says: when it fires, the
+  /// best plan found so far (status kStopped).
+  virtual PlanResult Plan(const PursuitProblem& problem, const PlanRequest& request,
+                          const StopCondition& stop) const = 0;
+};
+
+/// "action" -> mobileAgentsAction, "local" -> localSearch.
+std::unique_ptr<PursuitPlanner> MakePlanner(PlannerKind kind);
+const char* PlannerName(PlannerKind kind);
+
+/// Paths (Algorithm 3.6) for a request, up to the end of the longest sequence the planners can
+/// produce (tau + t_search + the longest leg), and the interception model built on them.
+InterceptionModel BuildInterception(const PursuitProblem& problem, const PlanRequest& request,
+                                    const StopCondition& stop, std::size_t* path_count);
+
+/// Deterministic order of (cost, first action): lower cost first; costs within a relative 1e-9
+/// are ties, broken by the lexicographically smaller first action.
+bool BetterPlan(double cost, const TeamAction& first, double best_cost,
+                const TeamAction& best_first);
+
+}  // namespace vigil::pursuit
