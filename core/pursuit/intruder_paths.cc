@@ -21,6 +21,7 @@ struct Generator {
   const PathOptions& options;
   const StopCondition& stop;
   PathSet* out;
+  bool halt = false;
 
   bool Ruled(int node, double t_max) const {
     if (queries == nullptr) return false;
@@ -37,12 +38,17 @@ struct Generator {
     const auto& row = model.TransitionRow(last);
     const double v_min = model.speed().MinSpeed();
     const double v_max = model.speed().MaxSpeed();
-    if (roads.IsBase(last) || arcs.empty() || out->truncated) {
+    if (roads.IsBase(last) || arcs.empty() || halt) {
+      out->paths.push_back(path);
+      return;
+    }
+    if (path.nodes.size() > options.max_roads) {
+      out->truncated = true;  // this path only
       out->paths.push_back(path);
       return;
     }
     if (out->paths.size() >= options.max_paths || stop.Charge()) {
-      out->truncated = true;
+      out->truncated = halt = true;  // every open branch is admitted as it is
       out->paths.push_back(path);
       return;
     }

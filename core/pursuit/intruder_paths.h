@@ -50,6 +50,7 @@ struct PathSet {
 
 struct PathOptions {
   std::size_t max_paths = 200000;  ///< frontier paths are admitted as they are past this
+  std::size_t max_roads = 64;      ///< a path this long is admitted as it is (huge horizons)
 };
 
 /// Algorithm 3.6 from `detection` up to the absolute time `t_f` (a path is complete once its

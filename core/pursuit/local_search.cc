@@ -70,7 +70,7 @@ class Evaluator {
           }
         }
       }
-      StepOutcome out = ApplyStep(p_, s, action, im_);
+      StepOutcome out = ApplyStep(p_, s, action, im_, t_end_);
       if (!out.feasible) return e;
       cost += out.cost;
       e.plan.push_back(std::move(action));

@@ -35,7 +35,7 @@ PlanResult MobileAgentsAction::Plan(const PursuitProblem& problem, const PlanReq
   auto expand = [&](const TeamState& state, double cost_so_far) {
     Frame f;
     for (auto& action : TeamActions(problem, state)) {
-      StepOutcome out = ApplyStep(problem, state, action, interception);
+      StepOutcome out = ApplyStep(problem, state, action, interception, t_end);
       ++r.stats.nodes_expanded;
       if (!out.feasible) {
         ++r.stats.nodes_pruned;

@@ -112,7 +112,8 @@ double OverdueIntegral(double x0, double dt) {
 }
 
 StepOutcome ApplyStep(const PursuitProblem& problem, const TeamState& state,
-                      const TeamAction& action, const InterceptionModel& interception) {
+                      const TeamAction& action, const InterceptionModel& interception,
+                      double cost_until) {
   StepOutcome out;
   TeamState& next = out.next;
   next.agents = state.agents;
@@ -142,6 +143,8 @@ StepOutcome ApplyStep(const PursuitProblem& problem, const TeamState& state,
   for (const auto& a : next.agents) t_next = std::min(t_next, a.arrival);
   next.time = t_next;
   const double dt = t_next - state.time;
+  const double t_cost = std::min(t_next, std::max(cost_until, state.time));
+  const double dt_cost = t_cost - state.time;
   thread_local std::vector<int> loitered;
   loitered.clear();
   for (const auto& a : next.agents) {
@@ -155,7 +158,7 @@ StepOutcome ApplyStep(const PursuitProblem& problem, const TeamState& state,
     if (std::find(loitered.begin(), loitered.end(), i) != loitered.end()) {
       next.slack[static_cast<std::size_t>(i)] = problem.deadlines[static_cast<std::size_t>(i)];
     } else {
-      overdue += OverdueIntegral(x0, dt);
+      overdue += OverdueIntegral(x0, dt_cost);
       next.slack[static_cast<std::size_t>(i)] = x0 - dt;
     }
   }
@@ -169,9 +172,9 @@ StepOutcome ApplyStep(const PursuitProblem& problem, const TeamState& state,
           problem.deadlines[static_cast<std::size_t>(a.node)];
     }
   }
-  out.capture_probability = interception.CaptureProbability(loitered, state.time, t_next);
+  out.capture_probability = interception.CaptureProbability(loitered, state.time, t_cost);
   out.overdue_integral = overdue;
-  out.cost = problem.beta * dt * (1.0 - out.capture_probability) + problem.gamma / n * overdue;
+  out.cost = problem.beta * dt_cost * (1.0 - out.capture_probability) + problem.gamma / n * overdue;
   return out;
 }
 

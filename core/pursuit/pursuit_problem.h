@@ -3,6 +3,7 @@
 /// The cooperative surveillance and pursuit problem of seed §3.3: road network, revisit
 /// deadlines, mobile agents, intruder model, costs, and the team state the planners search over.
 
+#include <limits>
 #include <vector>
 
 #include "core/common/field_error.h"
@@ -95,9 +96,12 @@ struct StepOutcome {
 
 /// (3.37)-(3.41) and (3.52): applies `action` to `state` and advances to the next arrival.
 /// Slack of a stationary agent with a loitering agent above it stays at its deadline (the intent
-/// of (3.41); docs/seed-notes.md).
+/// of (3.41); docs/seed-notes.md). The cost is integrated up to `cost_until` when the step ends
+/// after it (the planners' horizon tau(k) + t_search: every sequence is charged over the same
+/// window; docs/seed-notes.md on (3.53)).
 StepOutcome ApplyStep(const PursuitProblem& problem, const TeamState& state,
-                      const TeamAction& action, const InterceptionModel& interception);
+                      const TeamAction& action, const InterceptionModel& interception,
+                      double cost_until = std::numeric_limits<double>::infinity());
 
 /// The integral over [0, dt] of max(0, -(x0 - s)) ds: the overdue slack of one stationary agent
 /// over a step, = (dt - x~(tau)) * (x_(tau+dt) + x_(tau)) / 2 of (3.52).
