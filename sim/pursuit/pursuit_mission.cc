@@ -107,7 +107,8 @@ PursuitMissionResult RunPursuitMission(const PursuitProblem& problem,
     if (config.keep_trace) result.events.insert(result.events.end(), events.begin(), events.end());
   };
   record(world.Advance(0.0, {}));
-  while (team.state().time < problem.mission_time) {
+  while (team.state().time < problem.mission_time &&
+         coordinator.decisions() < config.max_decisions) {
     // Lines 5-6: paths and the team's action from what the authority knows.
     const PlanResult plan = coordinator.Decide(team.state());
     seconds.push_back(plan.stats.wall_seconds);

@@ -27,6 +27,7 @@ struct PursuitMissionConfig {
   std::uint64_t planner_work_limit = 0;  ///< work units per decision (0 = none); deterministic
   double planner_seconds = 0.0;          ///< wall-clock budget per decision (0 = none)
   bool keep_trace = false;               ///< keep every decision and intruder event
+  int max_decisions = 1000000;           ///< guard against degenerate inputs (tiny flights)
 };
 
 /// One decision of the central authority.

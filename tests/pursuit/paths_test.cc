@@ -30,7 +30,8 @@ TEST(Paths, LineGraphTwoStepsByHand) {
   EXPECT_NEAR(s.Mass(), 1.0, 1e-12);
   EXPECT_FALSE(s.empty_queries_ignored);
   // Distances along the path.
-  for (const auto& p : s.paths) EXPECT_DOUBLE_EQ(p.distance.back(), 10.0 * static_cast<double>(p.nodes.size() - 1));
+  for (const auto& p : s.paths)
+    EXPECT_DOUBLE_EQ(p.distance.back(), 10.0 * static_cast<double>(p.nodes.size() - 1));
 }
 
 TEST(Paths, MarkovConditionalsNotEvenSplits) {

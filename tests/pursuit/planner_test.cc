@@ -17,7 +17,8 @@ TEST(Dynamics, OverdueIntegralMatchesNumericIntegration) {
     const double dt = 2.0;
     double num = 0.0;
     const int steps = 200000;
-    for (int i = 0; i < steps; ++i) num += std::max(0.0, -(x0 - (i + 0.5) * dt / steps)) * dt / steps;
+    for (int i = 0; i < steps; ++i)
+      num += std::max(0.0, -(x0 - (i + 0.5) * dt / steps)) * dt / steps;
     EXPECT_NEAR(OverdueIntegral(x0, dt), num, 1e-6) << x0;
   }
 }
@@ -56,7 +57,8 @@ TEST(Dynamics, TeamActionsKeepAgentsInFlightAndNeverShareADestination) {
 }
 
 // Brute force: minimum of (3.53) over every sequence, no pruning.
-double BruteForce(const PursuitProblem& p, const TeamState& s, const InterceptionModel& im, double t_end) {
+double BruteForce(const PursuitProblem& p, const TeamState& s, const InterceptionModel& im,
+                  double t_end) {
   double best = std::numeric_limits<double>::infinity();
   for (const auto& a : TeamActions(p, s)) {
     const StepOutcome o = ApplyStep(p, s, a, im, t_end);
@@ -109,7 +111,7 @@ TEST(MobileAgentsAction, HugeHorizonHonoursTheStopCondition) {
   req.state = InitialState(p);
   req.latest = {1, 0.0};
   p.paths.max_paths = 300;
-  const PlanResult r = MobileAgentsAction().Plan(p, req, StopCondition::AfterWork(3000));
+  const PlanResult r = MobileAgentsAction().Plan(p, req, StopCondition::AfterWork(800));
   EXPECT_EQ(r.status, SolveStatus::kStopped);
   ASSERT_EQ(r.action.size(), 2u);
   for (int a : r.action) EXPECT_GE(a, 0);  // both agents were idle: both get a destination

@@ -82,7 +82,7 @@ TEST(Interception, CaptureProbabilityMatchesMonteCarloOnSquare) {
   const struct {
     std::vector<int> loitered;
     double ti, tf;
-  } cases[] = {{{1}, 0.5, 1.5}, {{1}, 2.5, 3.5}, {{0}, 1.0, 3.0}, {{1, 3}, 0.0, 6.0},
+  } cases[] = {{{1}, 0.5, 1.5}, {{1}, 2.5, 3.5},       {{0}, 1.0, 3.0}, {{1, 3}, 0.0, 6.0},
                {{2}, 0.0, 6.0}, {{0, 1, 3}, 0.5, 4.0}, {{2}, 1.5, 2.5}};
   for (const auto& c : cases) {
     const double mc = MonteCarloCapture(roads, model, det.node, c.loitered, c.ti, c.tf, 100000);

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <thread>
 
+#include "core/pursuit/mobile_agents_action.h"
 #include "services/convert/pursuit_convert.h"
 #include "services/io/input_error.h"
 #include "services/io/json_message.h"
@@ -37,7 +38,7 @@ const char* kHeader =
 
 std::string Num(double v) {
   char b[64];
-  std::snprintf(b, sizeof b, "%.10g", v);
+  std::snprintf(b, sizeof b, "%.17g", v);  // round-trips: merge recomputes summaries exactly
   return b;
 }
 
@@ -160,9 +161,6 @@ nlohmann::json WriteOutputs(const std::string& dir, std::vector<CsvRow> rows,
   panel.legend = "bottom right";
   int dash = 0;
   for (auto& [key, se] : lines) {
-    for (std::size_t i = 0; i + 1 < se.x.size(); ++i) {
-      // keep depths increasing along a line
-    }
     se.dashed = (dash++ % 2) == 1;
     panel.series.push_back(se);
   }
@@ -351,9 +349,99 @@ int Replay(const std::vector<std::string>& args) {
   return 0;
 }
 
+double Percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const double pos = q * static_cast<double>(v.size() - 1);
+  const auto lo = static_cast<std::size_t>(pos);
+  const auto hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
+
+// `vigil sweep bench`: planner time per decision against search depth (median, p95 over the
+// decisions of `runs` missions) for both planners, and the deepest exhaustive search within 1 s.
+int Bench(const std::vector<std::string>& args) {
+  std::string scenario, json;
+  std::vector<double> depths = {0.3, 0.6, 0.9, 1.2, 1.5};
+  int runs = 3;
+  std::uint64_t seed = 1;
+  double budget = 1.0;
+  cli::ArgParser p("vigil sweep bench",
+                   "prints planner time per decision against search depth for both planners");
+  p.Positional("SCENARIO", "pursuit scenario file (JSON)", &scenario);
+  p.Option("depths", "search depths", &depths);
+  p.Option("runs", "missions per planner and depth", &runs);
+  p.Option("seed", "master seed", &seed);
+  p.Option("budget", "seconds for the deepest-search probe", &budget);
+  p.Option("json", "write the table as JSON", &json);
+  p.Parse(args);
+  if (p.help_requested()) {
+    std::printf("%s", p.Usage().c_str());
+    return 0;
+  }
+  if (runs < 1) throw cli::UsageError("--runs: expected an integer >= 1");
+  auto sc = convert::LoadPursuitScenario(scenario);
+  nlohmann::json rows = nlohmann::json::array();
+  std::printf("%-8s %-7s %10s %10s %10s %9s\n", "planner", "depth", "median_ms", "p95_ms", "max_ms",
+              "decisions");
+  for (const char* planner : {"action", "local"}) {
+    for (double d : depths) {
+      std::vector<double> secs;
+      for (int r = 0; r < runs; ++r) {
+        sim::PursuitMissionConfig config;
+        config.planner = ParsePlanner(planner);
+        config.seed = sim::SweepRunSeed(seed, r);
+        config.keep_trace = true;
+        auto problem = sc.problem;
+        problem.search_depth = d;
+        for (const auto& dec : sim::RunPursuitMission(problem, config).decisions)
+          secs.push_back(dec.seconds);
+      }
+      const double med = Percentile(secs, 0.5), p95 = Percentile(secs, 0.95),
+                   mx = Percentile(secs, 1.0);
+      std::printf("%-8s %-7g %10.3f %10.3f %10.3f %9zu\n", planner, d, 1e3 * med, 1e3 * p95,
+                  1e3 * mx, secs.size());
+      rows.push_back({{"planner", planner},
+                      {"depth", d},
+                      {"median_s", med},
+                      {"p95_s", p95},
+                      {"max_s", mx},
+                      {"decisions", secs.size()}});
+    }
+  }
+  // Deepest complete exhaustive search within the budget, from the first decision of a mission
+  // (every agent idle at the base, the intruder just detected at the first stationary agent).
+  pursuit::PlanRequest request;
+  request.state = pursuit::InitialState(sc.problem);
+  request.latest = {0, 0.0};
+  double deepest = 0.0, deepest_s = 0.0;
+  for (double d = 0.1;; d += 0.1) {
+    auto problem = sc.problem;
+    problem.search_depth = d;
+    const auto r =
+        pursuit::MobileAgentsAction().Plan(problem, request, StopCondition::AfterSeconds(budget));
+    if (r.status != SolveStatus::kOptimal) break;
+    deepest = d;
+    deepest_s = r.stats.wall_seconds;
+    if (d > 100) break;
+  }
+  std::printf(
+      "deepest exhaustive search within %.2f s (first decision): t_search = %.1f (%.3f s)\n",
+      budget, deepest, deepest_s);
+  if (!json.empty()) {
+    out::WriteJson(json, {{"success", true},
+                          {"scenario", scenario},
+                          {"rows", rows},
+                          {"deepest_within_budget", deepest},
+                          {"budget_s", budget}});
+  }
+  return 0;
+}
+
 int RunSweepCommand(const std::vector<std::string>& args) {
   if (!args.empty() && args[0] == "merge") return Merge({args.begin() + 1, args.end()});
   if (!args.empty() && args[0] == "replay") return Replay({args.begin() + 1, args.end()});
+  if (!args.empty() && args[0] == "bench") return Bench({args.begin() + 1, args.end()});
   std::string scenario, planner = "action", costs = "seed", out_dir, shard = "1/1", json, plot_path;
   std::vector<double> depths;
   int runs = 80;
@@ -363,7 +451,8 @@ int RunSweepCommand(const std::vector<std::string>& args) {
   cli::ArgParser p(
       "vigil sweep",
       "Monte Carlo of seed Section 3.3.7: capture index against search depth, one line per cost "
-      "configuration (sub-commands: `vigil sweep merge`, `vigil sweep replay`)");
+      "configuration (sub-commands: `vigil sweep merge`, `vigil sweep replay`, `vigil sweep "
+      "bench`)");
   p.Positional("SCENARIO", "pursuit scenario file (JSON, e.g. sim/scenarios/pursuit-A2.json)",
                &scenario);
   p.Option("planner", "action (mobileAgentsAction, Alg. 3.7) or local (localSearch, Alg. 3.8)",
