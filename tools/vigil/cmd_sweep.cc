@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <atomic>
 #include <csignal>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -38,7 +39,9 @@ const char* kHeader =
 
 std::string Num(double v) {
   char b[64];
-  std::snprintf(b, sizeof b, "%.17g", v);  // round-trips: merge recomputes summaries exactly
+  // Shortest of %.15g / %.17g that reads back exactly: merge recomputes summaries bit for bit.
+  std::snprintf(b, sizeof b, "%.15g", v);
+  if (std::strtod(b, nullptr) != v) std::snprintf(b, sizeof b, "%.17g", v);
   return b;
 }
 
