@@ -35,10 +35,11 @@ const char* TopicName(Topic topic);
 
 struct Clock {
   std::uint64_t step = 0;
-  double time = 0.0;       ///< simulated time of the step, step * dt
-  bool final = false;      ///< no step follows: consume the last inbox and stop
-  std::string end_reason;  ///< when final: "completed", "interrupted", "participant lost: ..."
-  TopicCounts expected{};  ///< samples of each topic stamped step - 1 (all sources)
+  double time = 0.0;          ///< simulated time of the step, step * dt
+  bool final = false;         ///< no step follows: consume the last inbox and stop
+  bool free_running = false;  ///< paced by wall clock: nobody waits for `expected` (not filled)
+  std::string end_reason;     ///< when final: "completed", "interrupted", "participant lost: ..."
+  TopicCounts expected{};     ///< samples of each topic stamped step - 1 (all sources)
 
   bool operator==(const Clock&) const = default;
 };

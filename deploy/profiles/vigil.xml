@@ -1,0 +1,150 @@
+<?xml version="1.0" encoding="UTF-8" ?>
+<!-- vigil's Fast DDS 2.9 profile for a process set on one host (docs/protocol.md explains each choice):
+     shared memory for data plus UDPv4 restricted to 127.0.0.1, unicast discovery through the
+     loopback initial peer (no multicast on the LAN), maxInitialPeersRange raised so that every
+     process of a set is found, data-sharing off (it lost reliable samples under load in 2.9.1),
+     short leases so a dead participant is noticed in about a second. Every process of a set must
+     load this same file. -->
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <profiles>
+    <transport_descriptors>
+      <transport_descriptor>
+        <transport_id>vigil_shm</transport_id>
+        <type>SHM</type>
+        <maxInitialPeersRange>64</maxInitialPeersRange>
+      </transport_descriptor>
+      <transport_descriptor>
+        <transport_id>vigil_udp_loopback</transport_id>
+        <type>UDPv4</type>
+        <interfaceWhiteList>
+          <address>127.0.0.1</address>
+        </interfaceWhiteList>
+        <maxInitialPeersRange>64</maxInitialPeersRange>
+      </transport_descriptor>
+    </transport_descriptors>
+
+    <participant profile_name="vigil_participant" is_default_profile="true">
+      <rtps>
+        <userTransports>
+          <transport_id>vigil_shm</transport_id>
+          <transport_id>vigil_udp_loopback</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <builtin>
+          <discovery_config>
+            <leaseDuration>
+              <sec>2</sec>
+            </leaseDuration>
+            <leaseAnnouncement>
+              <sec>0</sec>
+              <nanosec>500000000</nanosec>
+            </leaseAnnouncement>
+          </discovery_config>
+          <avoid_builtin_multicast>true</avoid_builtin_multicast>
+          <initialPeersList>
+            <locator>
+              <udpv4>
+                <address>127.0.0.1</address>
+              </udpv4>
+            </locator>
+          </initialPeersList>
+        </builtin>
+      </rtps>
+    </participant>
+
+    <!-- Lock-step and mission topics: nothing may be lost, the reader takes samples as they come. -->
+    <data_writer profile_name="vigil_writer">
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+        </reliability>
+        <durability>
+          <kind>VOLATILE</kind>
+        </durability>
+        <liveliness>
+          <kind>AUTOMATIC</kind>
+          <lease_duration>
+            <sec>1</sec>
+          </lease_duration>
+          <announcement_period>
+            <sec>0</sec>
+            <nanosec>250000000</nanosec>
+          </announcement_period>
+        </liveliness>
+        <data_sharing>
+          <kind>OFF</kind>
+        </data_sharing>
+      </qos>
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>200</depth>
+        </historyQos>
+      </topic>
+    </data_writer>
+    <data_reader profile_name="vigil_reader">
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+        </reliability>
+        <durability>
+          <kind>VOLATILE</kind>
+        </durability>
+        <liveliness>
+          <kind>AUTOMATIC</kind>
+          <lease_duration>
+            <sec>1</sec>
+          </lease_duration>
+        </liveliness>
+        <data_sharing>
+          <kind>OFF</kind>
+        </data_sharing>
+      </qos>
+      <topic>
+        <historyQos>
+          <kind>KEEP_ALL</kind>
+        </historyQos>
+      </topic>
+    </data_reader>
+
+    <!-- The run's configuration: a late joiner (or a restarted process) receives it. -->
+    <data_writer profile_name="vigil_config_writer">
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+        </reliability>
+        <durability>
+          <kind>TRANSIENT_LOCAL</kind>
+        </durability>
+        <data_sharing>
+          <kind>OFF</kind>
+        </data_sharing>
+      </qos>
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>1</depth>
+        </historyQos>
+      </topic>
+    </data_writer>
+    <data_reader profile_name="vigil_config_reader">
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+        </reliability>
+        <durability>
+          <kind>TRANSIENT_LOCAL</kind>
+        </durability>
+        <data_sharing>
+          <kind>OFF</kind>
+        </data_sharing>
+      </qos>
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>1</depth>
+        </historyQos>
+      </topic>
+    </data_reader>
+  </profiles>
+</dds>

@@ -1,0 +1,48 @@
+#pragma once
+/// \file
+/// The lock-step loops of the DDS processes (services/bin mains are thin wrappers around these).
+///
+/// World: reads the scenario, announces the MissionConfig (transient-local), waits until every
+/// participant of the plan announced ready (after its own endpoints matched), then publishes
+/// Clock{k}, runs its components on the samples of k-1 and waits for every StepDone{k}. A
+/// participant that stops answering (liveliness lost, or no StepDone within runtime.step_timeout)
+/// ends the run: the world publishes a final Clock naming it, so the logger closes the recording.
+/// Member (sensor, agent, planner, logger): learns the run from the MissionConfig, waits for its
+/// endpoints to match, announces ready, then for each Clock{k} waits until it holds the number of
+/// samples of step k-1 the clock announces, runs its components and publishes StepDone{k}.
+///
+/// Exit codes: 0 done, 1 runtime failure (message on stderr says what), 2 bad input or profile,
+/// 130 stopped by SIGINT/SIGTERM.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sim/process_plan.h"
+
+namespace vigil::ddsbus {
+
+struct ProcessOptions {
+  int domain = 0;
+  std::string profile = "deploy/profiles/vigil.xml";
+  double discovery_timeout = 30.0;  ///< seconds to wait for the configuration and for matching
+  // world only
+  std::string scenario;
+  std::string variant;        ///< overrides the scenario's runtime.variant when set
+  double mission_time = 0.0;  ///< overrides runtime.mission_time when > 0
+  double rate_hz = 0.0;       ///< > 0: free-running, one step every 1/rate s of wall clock
+  // logger only
+  std::string out;  ///< recording path
+};
+
+/// SIGINT/SIGTERM request a clean stop (the loops poll it).
+void InstallStopHandlers();
+
+int RunWorld(const ProcessOptions& opts);
+/// `ids`: stationary ids (sensor) or the mobile id (agent); empty for planner and logger.
+int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const ProcessOptions& opts);
+
+/// Name of a member process, as the plan names it ("sensor/1-3", "agent/2", "planner", ...).
+std::string MemberName(sim::Role role, const std::vector<std::uint32_t>& ids);
+
+}  // namespace vigil::ddsbus

@@ -1,0 +1,325 @@
+// Every Fast DDS include of vigil lives in this file (each such translation unit costs ~6 s to
+// compile).
+#include "services/dds/dds_transport.h"
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <fstream>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include "vigilPubSubTypes.h"
+
+namespace vigil::ddsbus {
+
+namespace fdds = eprosima::fastdds::dds;
+using RC = eprosima::fastrtps::types::ReturnCode_t;
+
+struct DdsTransport::Impl {
+  std::mutex mu;
+  std::condition_variable cv;
+  Received rx;
+  std::string self;
+
+  fdds::DomainParticipant* participant = nullptr;
+  fdds::Publisher* publisher = nullptr;
+  fdds::Subscriber* subscriber = nullptr;
+  std::map<int, fdds::Topic*> topics;
+  std::map<int, fdds::DataWriter*> writers;
+  std::map<int, fdds::DataReader*> readers;
+  std::vector<std::unique_ptr<fdds::DataReaderListener>> listeners;
+  fdds::Topic* config_topic = nullptr;
+  fdds::DataWriter* config_writer = nullptr;
+  fdds::DataReader* config_reader = nullptr;
+
+  void Push(sim::Envelope e) {
+    {
+      std::lock_guard<std::mutex> lock(mu);
+      if (e.source == self) return;
+      e.rx_wall_ns = sim::WallNanos();
+      if (const auto* d = std::get_if<sim::StepDone>(&e.payload); d && d->step == kReadyStep) {
+        rx.ready.insert(d->participant);
+      } else {
+        ++rx.counts[e.step][static_cast<int>(e.topic())];
+        rx.by_step[e.step].push_back(std::move(e));
+      }
+    }
+    cv.notify_all();
+  }
+  void Problem(const std::string& text) {
+    {
+      std::lock_guard<std::mutex> lock(mu);
+      rx.problems.push_back(text);
+    }
+    cv.notify_all();
+  }
+};
+
+namespace {
+
+template <typename T>
+class SampleListener : public fdds::DataReaderListener {
+ public:
+  SampleListener(DdsTransport::Impl* impl, sim::Topic topic) : impl_(impl), topic_(topic) {}
+  void on_data_available(fdds::DataReader* reader) override {
+    T sample;
+    fdds::SampleInfo info;
+    while (reader->take_next_sample(&sample, &info) == RC::RETCODE_OK)
+      if (info.valid_data) impl_->Push(FromIdl(sample));
+  }
+  void on_liveliness_changed(fdds::DataReader*, const fdds::LivelinessChangedStatus& s) override {
+    if (s.not_alive_count_change > 0)
+      impl_->Problem(std::string("liveliness lost on a ") + sim::TopicName(topic_) + " writer");
+  }
+  void on_subscription_matched(fdds::DataReader*,
+                               const fdds::SubscriptionMatchedStatus& s) override {
+    if (s.current_count_change < 0)
+      impl_->Problem(std::string("a ") + sim::TopicName(topic_) + " writer left");
+  }
+
+ private:
+  DdsTransport::Impl* impl_;
+  sim::Topic topic_;
+};
+
+class ConfigListener : public fdds::DataReaderListener {
+ public:
+  explicit ConfigListener(DdsTransport::Impl* impl) : impl_(impl) {}
+  void on_data_available(fdds::DataReader* reader) override {
+    vigil_idl::MissionConfig sample;
+    fdds::SampleInfo info;
+    while (reader->take_next_sample(&sample, &info) == RC::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      {
+        std::lock_guard<std::mutex> lock(impl_->mu);
+        auto c = ConfigFromIdl(sample);
+        if (!impl_->rx.has_config) {
+          impl_->rx.config = std::move(c);
+          impl_->rx.has_config = true;
+        } else if (c.run_id != impl_->rx.config.run_id) {
+          impl_->rx.foreign_config = c.run_id;
+        }
+      }
+      impl_->cv.notify_all();
+    }
+  }
+
+ private:
+  DdsTransport::Impl* impl_;
+};
+
+fdds::TypeSupport TypeOf(sim::Topic t) {
+  switch (t) {
+    case sim::Topic::kClock:
+      return fdds::TypeSupport(new vigil_idl::ClockPubSubType());
+    case sim::Topic::kStepDone:
+      return fdds::TypeSupport(new vigil_idl::StepDonePubSubType());
+    case sim::Topic::kAgentState:
+      return fdds::TypeSupport(new vigil_idl::AgentStatePubSubType());
+    case sim::Topic::kAgentCommand:
+      return fdds::TypeSupport(new vigil_idl::AgentCommandPubSubType());
+    case sim::Topic::kSensorQuery:
+      return fdds::TypeSupport(new vigil_idl::SensorQueryPubSubType());
+    case sim::Topic::kSensorReport:
+      return fdds::TypeSupport(new vigil_idl::SensorReportPubSubType());
+    case sim::Topic::kWorldState:
+      return fdds::TypeSupport(new vigil_idl::WorldStatePubSubType());
+    case sim::Topic::kMissionEvent:
+      return fdds::TypeSupport(new vigil_idl::MissionEventPubSubType());
+  }
+  return fdds::TypeSupport();
+}
+
+std::unique_ptr<fdds::DataReaderListener> ListenerOf(DdsTransport::Impl* impl, sim::Topic t) {
+  switch (t) {
+    case sim::Topic::kClock:
+      return std::make_unique<SampleListener<vigil_idl::Clock>>(impl, t);
+    case sim::Topic::kStepDone:
+      return std::make_unique<SampleListener<vigil_idl::StepDone>>(impl, t);
+    case sim::Topic::kAgentState:
+      return std::make_unique<SampleListener<vigil_idl::AgentState>>(impl, t);
+    case sim::Topic::kAgentCommand:
+      return std::make_unique<SampleListener<vigil_idl::AgentCommand>>(impl, t);
+    case sim::Topic::kSensorQuery:
+      return std::make_unique<SampleListener<vigil_idl::SensorQuery>>(impl, t);
+    case sim::Topic::kSensorReport:
+      return std::make_unique<SampleListener<vigil_idl::SensorReport>>(impl, t);
+    case sim::Topic::kWorldState:
+      return std::make_unique<SampleListener<vigil_idl::WorldState>>(impl, t);
+    case sim::Topic::kMissionEvent:
+      return std::make_unique<SampleListener<vigil_idl::MissionEvent>>(impl, t);
+  }
+  return nullptr;
+}
+
+std::string TopicPath(sim::Topic t) { return std::string("vigil/") + sim::TopicName(t); }
+
+struct WriteVisitor {
+  fdds::DataWriter* w;
+  const sim::Envelope& e;
+  template <typename M>
+  void operator()(const M& m) const {
+    auto d = ToIdl(e, m);
+    w->write(&d);
+  }
+};
+
+}  // namespace
+
+DdsTransport::DdsTransport(int domain, const std::string& name, const std::string& profile_file)
+    : impl_(std::make_unique<Impl>()), name_(name) {
+  impl_->self = name;
+  if (domain < 0 || domain > 232)
+    throw std::invalid_argument("domain id " + std::to_string(domain) +
+                                " is out of range: use 0..232");
+  if (!std::ifstream(profile_file).good())
+    throw std::invalid_argument(
+        "Fast DDS profile '" + profile_file +
+        "' not found: pass --profile FILE (the repository ships deploy/profiles/vigil.xml)");
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  if (factory->load_XML_profiles_file(profile_file) != RC::RETCODE_OK)
+    throw std::invalid_argument("Fast DDS profile '" + profile_file +
+                                "' could not be loaded (is it valid Fast DDS XML?)");
+  fdds::DomainParticipantQos qos;
+  if (factory->get_participant_qos_from_profile("vigil_participant", qos) != RC::RETCODE_OK)
+    throw std::invalid_argument("profile '" + profile_file +
+                                "' has no participant profile 'vigil_participant'");
+  qos.name(name);
+  impl_->participant = factory->create_participant(static_cast<fdds::DomainId_t>(domain), qos);
+  if (impl_->participant == nullptr)
+    throw std::runtime_error("cannot create a DDS participant on domain " + std::to_string(domain) +
+                             " (check the profile's transports; leftover /dev/shm/fastrtps_* files "
+                             "can be removed with `fastdds shm clean`)");
+  impl_->publisher = impl_->participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  impl_->subscriber = impl_->participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  for (int t = 0; t < sim::kTopicCount; ++t) {
+    auto type = TypeOf(static_cast<sim::Topic>(t));
+    type.register_type(impl_->participant);
+    impl_->topics[t] = impl_->participant->create_topic(
+        TopicPath(static_cast<sim::Topic>(t)), type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+  }
+  fdds::TypeSupport config_type(new vigil_idl::MissionConfigPubSubType());
+  config_type.register_type(impl_->participant);
+  impl_->config_topic = impl_->participant->create_topic(
+      "vigil/MissionConfig", config_type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+}
+
+DdsTransport::~DdsTransport() {
+  if (impl_->participant != nullptr) {
+    impl_->participant->delete_contained_entities();
+    fdds::DomainParticipantFactory::get_instance()->delete_participant(impl_->participant);
+  }
+}
+
+void DdsTransport::SetName(const std::string& name) {
+  std::lock_guard<std::mutex> lock(impl_->mu);
+  name_ = impl_->self = name;
+}
+
+void DdsTransport::SubscribeConfig() {
+  auto l = std::make_unique<ConfigListener>(impl_.get());
+  impl_->config_reader = impl_->subscriber->create_datareader_with_profile(
+      impl_->config_topic, "vigil_config_reader", l.get());
+  if (impl_->config_reader == nullptr)
+    throw std::runtime_error("profile lacks 'vigil_config_reader'");
+  impl_->listeners.push_back(std::move(l));
+}
+
+void DdsTransport::PublishConfig(const RunConfig& config, const sim::MissionSpec& spec) {
+  impl_->config_writer =
+      impl_->publisher->create_datawriter_with_profile(impl_->config_topic, "vigil_config_writer");
+  if (impl_->config_writer == nullptr)
+    throw std::runtime_error("profile lacks 'vigil_config_writer'");
+  auto d = ConfigToIdl(config, spec);
+  impl_->config_writer->write(&d);
+}
+
+void DdsTransport::CreateEndpoints(const std::vector<sim::Topic>& pubs,
+                                   const std::vector<sim::Topic>& subs) {
+  for (auto t : pubs) {
+    const int i = static_cast<int>(t);
+    if (impl_->writers.count(i)) continue;
+    impl_->writers[i] =
+        impl_->publisher->create_datawriter_with_profile(impl_->topics[i], "vigil_writer");
+    if (impl_->writers[i] == nullptr) throw std::runtime_error("profile lacks 'vigil_writer'");
+  }
+  for (auto t : subs) {
+    const int i = static_cast<int>(t);
+    if (impl_->readers.count(i)) continue;
+    auto l = ListenerOf(impl_.get(), t);
+    impl_->readers[i] = impl_->subscriber->create_datareader_with_profile(impl_->topics[i],
+                                                                          "vigil_reader", l.get());
+    if (impl_->readers[i] == nullptr) throw std::runtime_error("profile lacks 'vigil_reader'");
+    impl_->listeners.push_back(std::move(l));
+  }
+}
+
+void DdsTransport::Publish(const sim::Envelope& e) {
+  const auto it = impl_->writers.find(static_cast<int>(e.topic()));
+  if (it == impl_->writers.end())
+    throw std::logic_error(std::string("no writer for ") + sim::TopicName(e.topic()));
+  std::visit(WriteVisitor{it->second, e}, e.payload);
+}
+
+void DdsTransport::Loopback(const sim::Envelope& e) {
+  {
+    std::lock_guard<std::mutex> lock(impl_->mu);
+    ++impl_->rx.counts[e.step][static_cast<int>(e.topic())];
+    impl_->rx.by_step[e.step].push_back(e);
+  }
+  impl_->cv.notify_all();
+}
+
+int DdsTransport::MatchedReaders(sim::Topic t) const {
+  const auto it = impl_->writers.find(static_cast<int>(t));
+  if (it == impl_->writers.end()) return -1;
+  fdds::PublicationMatchedStatus s;
+  it->second->get_publication_matched_status(s);
+  return s.current_count;
+}
+
+int DdsTransport::MatchedWriters(sim::Topic t) const {
+  const auto it = impl_->readers.find(static_cast<int>(t));
+  if (it == impl_->readers.end()) return -1;
+  fdds::SubscriptionMatchedStatus s;
+  it->second->get_subscription_matched_status(s);
+  return s.current_count;
+}
+
+void DdsTransport::Flush(double seconds) {
+  const auto ns = static_cast<std::int64_t>(seconds * 1e9);
+  const eprosima::fastrtps::Duration_t d(static_cast<std::int32_t>(ns / 1000000000),
+                                         static_cast<std::uint32_t>(ns % 1000000000));
+  for (auto& [t, w] : impl_->writers) w->wait_for_acknowledgments(d);
+  if (impl_->config_writer) impl_->config_writer->wait_for_acknowledgments(d);
+}
+
+bool DdsTransport::Wait(const std::function<bool(Received&)>& ready, double seconds,
+                        const std::atomic<bool>* stop) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  std::unique_lock<std::mutex> lock(impl_->mu);
+  for (;;) {
+    if (ready(impl_->rx)) return true;
+    if ((stop != nullptr && *stop) || std::chrono::steady_clock::now() >= deadline) return false;
+    impl_->cv.wait_for(lock, std::chrono::milliseconds(20));
+  }
+}
+
+void DdsTransport::With(const std::function<void(Received&)>& f) {
+  std::lock_guard<std::mutex> lock(impl_->mu);
+  f(impl_->rx);
+}
+
+}  // namespace vigil::ddsbus

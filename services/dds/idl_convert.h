@@ -1,0 +1,52 @@
+#pragma once
+/// \file
+/// IDL-generated DDS types (vigil_idl) <-> the runtime's plain message structs, one .cc per message
+/// family (idl_convert_{clock,agent,sensor,mission}.cc). Lossless both ways: a sample read from DDS
+/// equals the one published, which the DDS/in-process determinism test relies on.
+
+#include <string>
+#include <vector>
+
+#include "sim/envelope.h"
+#include "sim/mission_spec.h"
+#include "vigil.h"
+
+namespace vigil::ddsbus {
+
+void StampToIdl(const sim::Envelope& e, vigil_idl::Stamp* s);
+void StampFromIdl(const vigil_idl::Stamp& s, sim::Envelope* e);
+
+// clock family
+vigil_idl::Clock ToIdl(const sim::Envelope& e, const sim::Clock& m);
+vigil_idl::StepDone ToIdl(const sim::Envelope& e, const sim::StepDone& m);
+sim::Envelope FromIdl(const vigil_idl::Clock& m);
+sim::Envelope FromIdl(const vigil_idl::StepDone& m);
+// agent family
+vigil_idl::AgentState ToIdl(const sim::Envelope& e, const sim::AgentState& m);
+vigil_idl::AgentCommand ToIdl(const sim::Envelope& e, const sim::AgentCommand& m);
+sim::Envelope FromIdl(const vigil_idl::AgentState& m);
+sim::Envelope FromIdl(const vigil_idl::AgentCommand& m);
+// sensor family
+vigil_idl::SensorQuery ToIdl(const sim::Envelope& e, const sim::SensorQuery& m);
+vigil_idl::SensorReport ToIdl(const sim::Envelope& e, const sim::SensorReport& m);
+sim::Envelope FromIdl(const vigil_idl::SensorQuery& m);
+sim::Envelope FromIdl(const vigil_idl::SensorReport& m);
+// mission family
+vigil_idl::WorldState ToIdl(const sim::Envelope& e, const sim::WorldState& m);
+vigil_idl::MissionEvent ToIdl(const sim::Envelope& e, const sim::MissionEvent& m);
+sim::Envelope FromIdl(const vigil_idl::WorldState& m);
+sim::Envelope FromIdl(const vigil_idl::MissionEvent& m);
+
+/// The run's configuration as the world announces it (MissionConfig topic).
+struct RunConfig {
+  std::string run_id;
+  std::string scenario_json;
+  std::string variant;
+  std::string mission;
+  double mission_time = 0.0;  ///< steps * step, as the world runs it
+  std::vector<std::string> participants;
+};
+vigil_idl::MissionConfig ConfigToIdl(const RunConfig& c, const sim::MissionSpec& spec);
+RunConfig ConfigFromIdl(const vigil_idl::MissionConfig& m);
+
+}  // namespace vigil::ddsbus

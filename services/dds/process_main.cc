@@ -1,0 +1,111 @@
+#include "services/dds/process_main.h"
+
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+
+#include "services/dds/dds_process.h"
+
+namespace vigil::ddsbus {
+
+namespace {
+
+void Usage(sim::Role role) {
+  std::cerr << "usage: vigil-" << sim::RoleName(role)
+            << " [--domain N] [--profile FILE] [--discovery-timeout S]";
+  switch (role) {
+    case sim::Role::kWorld:
+      std::cerr
+          << " --scenario FILE [--variant central|decentralized] [--mission-time T] [--rate HZ]";
+      break;
+    case sim::Role::kSensor:
+      std::cerr << " --ids ID[,ID...]";
+      break;
+    case sim::Role::kAgent:
+      std::cerr << " --id ID";
+      break;
+    case sim::Role::kLogger:
+      std::cerr << " --out RUN.vrec";
+      break;
+    case sim::Role::kPlanner:
+      break;
+  }
+  std::cerr << "\n(one participant of a vigil process set; `vigil launch` starts them all)\n";
+}
+
+bool Number(const std::string& text, double* out) {
+  char* end = nullptr;
+  *out = std::strtod(text.c_str(), &end);
+  return !text.empty() && end != nullptr && *end == '\0';
+}
+
+}  // namespace
+
+int ProcessMain(int argc, char** argv, sim::Role role) {
+  ProcessOptions o;
+  std::vector<std::uint32_t> ids;
+  for (int i = 1; i < argc; ++i) {
+    const std::string flag = argv[i];
+    if (flag == "--help" || flag == "-h") {
+      Usage(role);
+      return 0;
+    }
+    if (i + 1 >= argc) {
+      std::cerr << "vigil-" << sim::RoleName(role) << ": " << flag
+                << " needs a value (or is unknown)\n";
+      Usage(role);
+      return 2;
+    }
+    const std::string v = argv[++i];
+    double x = 0;
+    bool ok = true;
+    if (flag == "--domain")
+      ok = Number(v, &x), o.domain = static_cast<int>(x);
+    else if (flag == "--profile")
+      o.profile = v;
+    else if (flag == "--discovery-timeout")
+      ok = Number(v, &o.discovery_timeout);
+    else if (flag == "--scenario" && role == sim::Role::kWorld)
+      o.scenario = v;
+    else if (flag == "--variant" && role == sim::Role::kWorld)
+      o.variant = v;
+    else if (flag == "--mission-time" && role == sim::Role::kWorld)
+      ok = Number(v, &o.mission_time);
+    else if (flag == "--rate" && role == sim::Role::kWorld)
+      ok = Number(v, &o.rate_hz);
+    else if (flag == "--out" && role == sim::Role::kLogger)
+      o.out = v;
+    else if ((flag == "--id" && role == sim::Role::kAgent) ||
+             (flag == "--ids" && role == sim::Role::kSensor)) {
+      std::stringstream ss(v);
+      std::string part;
+      while (ok && std::getline(ss, part, ','))
+        ok = Number(part, &x) && x >= 1, ids.push_back(static_cast<std::uint32_t>(x));
+    } else {
+      std::cerr << "vigil-" << sim::RoleName(role) << ": unknown option " << flag << "\n";
+      Usage(role);
+      return 2;
+    }
+    if (!ok) {
+      std::cerr << "vigil-" << sim::RoleName(role) << ": " << flag << ": expected a number, got '"
+                << v << "'\n";
+      return 2;
+    }
+  }
+  const bool needs_ids = role == sim::Role::kAgent || role == sim::Role::kSensor;
+  if ((role == sim::Role::kWorld && o.scenario.empty()) || (needs_ids && ids.empty()) ||
+      (role == sim::Role::kLogger && o.out.empty())) {
+    std::cerr << "vigil-" << sim::RoleName(role) << ": a required option is missing\n";
+    Usage(role);
+    return 2;
+  }
+  InstallStopHandlers();
+  try {
+    return role == sim::Role::kWorld ? RunWorld(o) : RunMember(role, ids, o);
+  } catch (const std::exception& e) {
+    std::cerr << "vigil-" << sim::RoleName(role) << ": error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace vigil::ddsbus

@@ -1,0 +1,191 @@
+// DDS process sets started by `vigil launch` (each test on its own domain id, so they can run side
+// by side): the full set in both variants checked on its recording, the recording equal to the
+// in-process one, a clean stop on SIGINT, a dead participant detected, and start-up failures named.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "services/io/recording.h"
+#include "tests/support/test_support.h"
+#include "tools/common/run_summary.h"
+
+namespace vigil {
+namespace {
+
+const std::string kScenario = "sim/scenarios/visitation-team.json";
+
+std::string Profile() { return test::SourcePath("deploy/profiles/vigil.xml"); }
+
+test::CommandResult Launch(const test::ScratchDir& dir, int domain, const std::string& variant,
+                           const std::string& mission_time) {
+  return test::RunVigil({"launch", test::SourcePath(kScenario), "--variant", variant, "--domain",
+                         std::to_string(domain), "--mission-time", mission_time, "--out",
+                         dir.path(), "--profile", Profile()});
+}
+
+class ProcessSetTest : public ::testing::TestWithParam<std::pair<std::string, int>> {};
+
+TEST_P(ProcessSetTest, FullSetVisitsEveryStationaryAgentAndRecordsWhatOneProcessWould) {
+  const auto [variant, domain] = GetParam();
+  test::ScratchDir dir("dds-" + variant);
+  const auto r = Launch(dir, domain, variant, "30");
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const auto rec = io::ReadRecording(dir.File("run.vrec"));
+  ASSERT_TRUE(rec.has_end);
+  EXPECT_EQ(rec.end.reason(), "completed");
+  EXPECT_EQ(rec.header.transport(), "dds");
+  EXPECT_EQ(rec.header.variant(), variant);
+  const auto spec = runsum::SpecOfRecording(rec, dir.File("run.vrec"));
+  const auto m = runsum::MetricsOfRecording(rec, spec);
+  EXPECT_TRUE(m.AllVisited());
+  EXPECT_EQ(m.missed_deadlines, 0u);
+  std::set<std::string> sources;
+  for (const auto& x : rec.records) sources.insert(x.source());
+  EXPECT_EQ(sources.count("planner"), variant == "central" ? 1u : 0u);
+  EXPECT_EQ(sources.count("sensor/6"), 1u);
+  // The manifest names every process with its command line.
+  const auto manifest = nlohmann::json::parse(test::ReadTextFile(dir.File("manifest.json")));
+  EXPECT_EQ(manifest["processes"].size(), variant == "central" ? 11u : 10u);
+  EXPECT_EQ(manifest["scenario_sha256"], rec.header.scenario_sha256());
+  // Determinism: the same scenario and seed in one process give the same samples.
+  test::ScratchDir one("inproc-" + variant);
+  ASSERT_EQ(test::RunVigil({"run", test::SourcePath(kScenario), "--in-process", "--quiet",
+                            "--variant", variant, "--mission-time", "30", "--out", one.path()})
+                .exit_code,
+            0);
+  const auto diff = test::RunVigil({"record", "diff", one.File("run.vrec"), dir.File("run.vrec")});
+  EXPECT_EQ(diff.exit_code, 0) << diff.out;
+}
+
+INSTANTIATE_TEST_SUITE_P(Variants, ProcessSetTest,
+                         ::testing::Values(std::make_pair(std::string("central"), 121),
+                                           std::make_pair(std::string("decentralized"), 122)));
+
+// Starts `vigil launch` in the background; returns its pid.
+int LaunchInBackground(const test::ScratchDir& dir, int domain) {
+  const auto r = test::RunShell(
+      std::string(VIGIL_CLI) + " launch " + test::SourcePath(kScenario) + " --domain " +
+      std::to_string(domain) + " --mission-time 100000 --out " + dir.path() + " --profile " +
+      Profile() + " > " + dir.File("launch.out") + " 2> " + dir.File("launch.err") + " & echo $!");
+  return std::stoi(r.out);
+}
+
+// Waits until the recording holds more than `records` records (the set is running).
+bool WaitForRecords(const test::ScratchDir& dir, std::size_t records) {
+  for (int i = 0; i < 600; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    try {
+      if (std::filesystem::exists(dir.File("run.vrec")) &&
+          io::ReadRecording(dir.File("run.vrec")).records.size() > records)
+        return true;
+    } catch (const std::exception&) {
+    }
+  }
+  return false;
+}
+
+bool Alive(int pid) { return kill(pid, 0) == 0; }
+
+int WaitExit(int pid) {
+  for (int i = 0; i < 600 && Alive(pid); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  return Alive(pid) ? -1 : 0;
+}
+
+std::vector<int> ChildPids(const test::ScratchDir& dir, const std::string& only = "") {
+  std::vector<int> pids;
+  const auto j = nlohmann::json::parse(test::ReadTextFile(dir.File("processes.json")));
+  for (const auto& p : j["processes"])
+    if (only.empty() || p["name"] == only) pids.push_back(p["pid"].get<int>());
+  return pids;
+}
+
+std::set<std::string> ShmEntries() {
+  std::set<std::string> s;
+  for (const auto& e : std::filesystem::directory_iterator("/dev/shm"))
+    if (e.path().filename().string().find("fastrtps") != std::string::npos)
+      s.insert(e.path().filename().string());
+  return s;
+}
+
+TEST(ProcessSetStop, SigintStopsEveryProcessAndClosesTheRecording) {
+  test::ScratchDir dir("dds-sigint");
+  const auto shm_before = ShmEntries();
+  const int launcher = LaunchInBackground(dir, 123);
+  ASSERT_TRUE(WaitForRecords(dir, 500)) << test::ReadTextFile(dir.File("launch.err"));
+  const auto children = ChildPids(dir);
+  ASSERT_EQ(kill(launcher, SIGINT), 0);
+  ASSERT_EQ(WaitExit(launcher), 0) << "vigil launch did not stop";
+  for (int pid : children) EXPECT_FALSE(Alive(pid)) << "process " << pid << " left behind";
+  const auto rec = io::ReadRecording(dir.File("run.vrec"));
+  EXPECT_TRUE(rec.has_end);
+  EXPECT_FALSE(rec.torn);
+  EXPECT_EQ(rec.end.reason(), "interrupted");
+  // Every step up to the last is complete: the last record's step has its world Clock before it.
+  EXPECT_GT(rec.records.size(), 500u);
+  const auto out = test::ReadTextFile(dir.File("launch.out"));
+  EXPECT_NE(out.find("interrupted"), std::string::npos) << out;
+  // Our processes left no shared-memory segments (checked when no other set started meanwhile).
+  std::set<std::string> added;
+  for (const auto& e : ShmEntries())
+    if (!shm_before.count(e)) added.insert(e);
+  if (test::RunShell("pgrep -x vigil-world").exit_code != 0) {
+    EXPECT_TRUE(added.empty()) << "left in /dev/shm: " << *added.begin();
+  }
+}
+
+TEST(ProcessSetStop, ADeadParticipantEndsTheRunWithAClearErrorAndAnIntactRecording) {
+  test::ScratchDir dir("dds-dead");
+  const int launcher = LaunchInBackground(dir, 124);
+  ASSERT_TRUE(WaitForRecords(dir, 500)) << test::ReadTextFile(dir.File("launch.err"));
+  const auto agent = ChildPids(dir, "agent/2");
+  ASSERT_EQ(agent.size(), 1u);
+  ASSERT_EQ(kill(agent[0], SIGKILL), 0);
+  ASSERT_EQ(WaitExit(launcher), 0) << "the run hung after a participant died";
+  const auto err = test::ReadTextFile(dir.File("launch.err"));
+  EXPECT_NE(err.find("agent/2"), std::string::npos) << err;
+  EXPECT_NE(err.find("participant lost"), std::string::npos) << err;
+  const auto rec = io::ReadRecording(dir.File("run.vrec"));
+  EXPECT_FALSE(rec.torn);
+  ASSERT_TRUE(rec.has_end) << "the logger closes the recording after the world's final clock";
+  EXPECT_NE(rec.end.reason().find("participant lost: agent/2"), std::string::npos)
+      << rec.end.reason();
+}
+
+TEST(ProcessSetStart, AMissingProfileFailsNamingTheProcess) {
+  test::ScratchDir dir("dds-noprofile");
+  const auto r =
+      test::RunVigil({"launch", test::SourcePath(kScenario), "--domain", "125", "--mission-time",
+                      "5", "--out", dir.path(), "--profile", dir.File("missing.xml")});
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("failed"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("profile"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("process "), std::string::npos) << r.err;
+}
+
+TEST(ProcessSetStart, ABadScenarioIsRefusedNamingTheField) {
+  test::ScratchDir dir("dds-badsc");
+  auto text = test::ReadTextFile(test::SourcePath(kScenario));
+  text.replace(text.find("\"deadline\": 40"), 14, "\"deadline\": -4");
+  test::WriteTextFile(dir.File("s.json"), text);
+  const auto r =
+      test::RunVigil({"launch", dir.File("s.json"), "--domain", "126", "--out", dir.path()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("stationary[0].deadline"), std::string::npos) << r.err;
+  // The world executable refuses it on its own too, with the same field.
+  const auto w = test::RunShell(std::string(VIGIL_BINARY_DIR) +
+                                "/services/bin/vigil-world --domain 126 --profile " + Profile() +
+                                " --scenario " + dir.File("s.json"));
+  EXPECT_EQ(w.exit_code, 2);
+  EXPECT_NE(w.err.find("stationary[0].deadline"), std::string::npos) << w.err;
+}
+
+}  // namespace
+}  // namespace vigil

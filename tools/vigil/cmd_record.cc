@@ -1,0 +1,164 @@
+// `vigil record info|dump|export|diff`: read .vrec recordings (services/io/recording.h).
+#include <google/protobuf/util/json_util.h>
+
+#include <iostream>
+#include <sstream>
+
+#include "services/io/recording.h"
+#include "tools/common/cli.h"
+#include "tools/common/output.h"
+#include "tools/common/run_summary.h"
+#include "tools/vigil/command.h"
+
+namespace vigil::cmd {
+namespace {
+
+std::string Json(const google::protobuf::Message& m) {
+  std::string s;
+  google::protobuf::util::JsonPrintOptions o;
+  o.preserve_proto_field_names = true;
+  (void)google::protobuf::util::MessageToJsonString(m, &s, o);
+  return s;
+}
+
+// A record without its wall-clock stamps (what `diff` compares).
+pb::Record Deterministic(pb::Record r) {
+  r.set_wall_ns(0);
+  if (r.has_agent_command()) r.mutable_agent_command()->set_sent_wall_ns(0);
+  if (r.has_agent_state()) r.mutable_agent_state()->set_command_latency_ns(0);
+  return r;
+}
+
+void PrintTail(const io::Recording& rec) {
+  if (rec.torn)
+    std::cout << "torn tail at byte " << rec.torn_at << " of " << rec.bytes
+              << ": the records before it are intact (the logger was killed mid-write)\n";
+  else if (!rec.has_end)
+    std::cout << "no end record: the logger stopped before the run ended\n";
+}
+
+int Info(const std::string& path, const std::string& json_path) {
+  const auto rec = io::ReadRecording(path);
+  const auto& h = rec.header;
+  std::uint64_t last_step = rec.records.empty() ? 0 : rec.records.back().step();
+  std::cout << path << ": vigil recording v" << h.format_version() << "\n"
+            << "  scenario:   " << h.scenario_name() << " (sha256 "
+            << h.scenario_sha256().substr(0, 16) << "...)\n"
+            << "  mission:    " << h.mission() << ", variant " << h.variant() << ", seed "
+            << h.seed() << "\n"
+            << "  transport:  " << h.transport() << ", build " << h.build_revision() << "\n"
+            << "  processes:  " << h.participants_size() << "\n"
+            << "  records:    " << rec.records.size() << " up to step " << last_step << " ("
+            << rec.bytes << " bytes)\n"
+            << "  ended:      " << (rec.has_end ? rec.end.reason() : "(no end record)") << "\n";
+  PrintTail(rec);
+  if (!json_path.empty()) {
+    out::WriteJson(json_path, {{"success", true},
+                               {"records", rec.records.size()},
+                               {"last_step", last_step},
+                               {"ended", rec.has_end ? rec.end.reason() : ""},
+                               {"torn", rec.torn},
+                               {"variant", h.variant()},
+                               {"transport", h.transport()},
+                               {"seed", h.seed()}});
+  }
+  return 0;
+}
+
+int Dump(const std::string& path) {
+  const auto rec = io::ReadRecording(path);
+  std::cout << Json(rec.header.has_descriptors() ? [&] {
+    auto h = rec.header;
+    h.clear_descriptors();
+    return h;
+  }() : rec.header) << "\n";
+  for (const auto& r : rec.records) std::cout << Json(r) << "\n";
+  PrintTail(rec);
+  return 0;
+}
+
+std::string CsvField(const std::string& s) {
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+int Export(const std::string& path, const std::string& csv, const std::string& json) {
+  if (csv.empty() && json.empty()) throw cli::UsageError("export needs --csv FILE or --json FILE");
+  const auto rec = io::ReadRecording(path);
+  if (!csv.empty()) {
+    std::ostringstream s;
+    s << "step,time,source,seq,wall_ns,topic,payload\n";
+    for (const auto& r : rec.records) {
+      auto p = r;
+      p.clear_step(), p.clear_time(), p.clear_source(), p.clear_seq(), p.clear_wall_ns(),
+          p.clear_topic();
+      s << r.step() << "," << r.time() << "," << r.source() << "," << r.seq() << "," << r.wall_ns()
+        << "," << r.topic() << "," << CsvField(Json(p)) << "\n";
+    }
+    out::WriteText(csv, s.str());
+  }
+  if (!json.empty()) {
+    nlohmann::json j;
+    j["success"] = true;
+    j["torn"] = rec.torn;
+    j["ended"] = rec.has_end ? rec.end.reason() : "";
+    auto h = rec.header;
+    h.clear_descriptors();
+    j["header"] = nlohmann::json::parse(Json(h));
+    j["records"] = nlohmann::json::array();
+    for (const auto& r : rec.records) j["records"].push_back(nlohmann::json::parse(Json(r)));
+    out::WriteJson(json, j);
+  }
+  return 0;
+}
+
+int Diff(const std::string& a, const std::string& b) {
+  const auto x = io::ReadRecording(a), y = io::ReadRecording(b);
+  const std::size_t n = std::min(x.records.size(), y.records.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    if (Deterministic(x.records[i]).SerializeAsString() ==
+        Deterministic(y.records[i]).SerializeAsString())
+      continue;
+    std::cout << "records differ at #" << i << " (step " << x.records[i].step() << "):\n  " << a
+              << ": " << Json(Deterministic(x.records[i])) << "\n  " << b << ": "
+              << Json(Deterministic(y.records[i])) << "\n";
+    return 1;
+  }
+  if (x.records.size() != y.records.size()) {
+    std::cout << "same first " << n << " records; " << a << " has " << x.records.size() << ", " << b
+              << " has " << y.records.size() << "\n";
+    return 1;
+  }
+  std::cout << "equal: " << n << " records (wall-clock stamps ignored; " << x.header.transport()
+            << " vs " << y.header.transport() << ")\n";
+  return 0;
+}
+
+int Record(const std::vector<std::string>& args) {
+  cli::ArgParser p("vigil record",
+                   "inspect a .vrec recording: info | dump | export --csv F --json F | diff A B");
+  std::string action, file, other, csv, json;
+  p.Positional("ACTION", "info, dump, export or diff", &action);
+  p.Positional("RUN.vrec", "recording", &file);
+  p.Positional("OTHER.vrec", "second recording (diff)", &other, false);
+  p.Option("csv", "export: write CSV here", &csv);
+  p.Option("json", "info: summary JSON; export: every record as JSON", &json);
+  p.Parse(args);
+  if (p.help_requested()) {
+    std::cout << p.Usage();
+    return 0;
+  }
+  if (action == "info") return Info(file, json);
+  if (action == "dump") return Dump(file);
+  if (action == "export") return Export(file, csv, json);
+  if (action == "diff") {
+    if (other.empty()) throw cli::UsageError("diff needs two recordings");
+    return Diff(file, other);
+  }
+  throw cli::UsageError("unknown action '" + action + "': expected info, dump, export or diff");
+}
+
+}  // namespace
+VIGIL_COMMAND("record", "inspect, export or compare .vrec recordings", &Record);
+}  // namespace vigil::cmd

@@ -1,0 +1,116 @@
+// `vigil report RUN.vrec --out DIR`: the metrics of a recorded run (table, report.json) and its
+// plots: slack of every stationary agent, agent tracks on the map, fuel over time.
+#include <algorithm>
+#include <iostream>
+#include <map>
+
+#include "services/convert/recording_convert.h"
+#include "tools/common/cli.h"
+#include "tools/common/output.h"
+#include "tools/common/plot.h"
+#include "tools/common/run_summary.h"
+#include "tools/vigil/command.h"
+
+namespace vigil::cmd {
+namespace {
+
+int Report(const std::vector<std::string>& args) {
+  cli::ArgParser p("vigil report", "metrics and plots of a recorded run");
+  std::string file, out_dir = "out/report", json_path;
+  p.Positional("RUN.vrec", "recording", &file);
+  p.Option("out", "output directory (report.json, slack.png, tracks.png, fuel.png)", &out_dir);
+  p.Option("json", "also write the metrics here", &json_path);
+  p.Parse(args);
+  if (p.help_requested()) {
+    std::cout << p.Usage();
+    return 0;
+  }
+  const auto rec = io::ReadRecording(file);
+  const auto spec = runsum::SpecOfRecording(rec, file);
+  const auto metrics = runsum::MetricsOfRecording(rec, spec);
+  runsum::MakeDirs(out_dir);
+  runsum::PrintSummary(std::cout, spec, metrics, rec, {});
+
+  std::vector<plot::Series> slack(spec.stationary.size()), tracks, fuel;
+  std::map<std::uint32_t, std::size_t> agent_index;
+  std::vector<double> latencies_us;
+  sim::Envelope e;
+  for (std::size_t i = 0; i < spec.stationary.size(); ++i) {
+    slack[i].title = "stationary " + std::to_string(spec.stationary[i].id);
+  }
+  for (const auto& r : rec.records) {
+    if (!convert::FromRecord(r, &e)) continue;
+    if (const auto* w = std::get_if<sim::WorldState>(&e.payload)) {
+      for (std::size_t i = 0; i < w->slack.size() && i < slack.size(); ++i)
+        slack[i].x.push_back(w->time), slack[i].y.push_back(w->slack[i]);
+    } else if (const auto* a = std::get_if<sim::AgentState>(&e.payload)) {
+      auto [it, fresh] = agent_index.emplace(a->agent, tracks.size());
+      if (fresh) {
+        tracks.push_back({"agent " + std::to_string(a->agent)});
+        fuel.push_back({"agent " + std::to_string(a->agent)});
+      }
+      tracks[it->second].x.push_back(a->x), tracks[it->second].y.push_back(a->y);
+      fuel[it->second].x.push_back(e.time), fuel[it->second].y.push_back(a->fuel);
+      if (a->command_latency_ns > 0 && (latencies_us.empty() || true))
+        latencies_us.push_back(a->command_latency_ns / 1e3);
+    }
+  }
+  // command_latency_ns repeats in every state until the next command: keep distinct values.
+  latencies_us.erase(std::unique(latencies_us.begin(), latencies_us.end()), latencies_us.end());
+  nlohmann::json j = runsum::SummaryJson(spec, metrics, rec, {});
+  if (!latencies_us.empty()) {
+    std::sort(latencies_us.begin(), latencies_us.end());
+    const auto q = [&](double f) {
+      return latencies_us[static_cast<std::size_t>(f * (latencies_us.size() - 1))];
+    };
+    std::cout << "  planner->agent command latency: median " << q(0.5) << " us, p99 " << q(0.99)
+              << " us (" << latencies_us.size() << " commands)\n";
+    j["command_latency_us"] = {
+        {"median", q(0.5)}, {"p99", q(0.99)}, {"count", latencies_us.size()}};
+  }
+  {
+    plot::Figure f("slack time of every stationary agent (" + rec.header.variant() + ")");
+    plot::Panel& panel = f.AddPanel({"", "time", "slack x_i(t)", {}});
+    panel.series = slack;
+    plot::Series zero{"deadline (0)", plot::Style::kLines, {0, metrics.mission_time}, {0, 0}};
+    zero.color = "red", zero.dashed = true;
+    panel.series.push_back(zero);
+    f.Save(out_dir + "/slack.png");
+  }
+  {
+    plot::Figure f("agent tracks");
+    plot::Panel& panel = f.AddPanel({"", "x", "y", {}});
+    panel.equal_axes = true;
+    panel.series = tracks;
+    plot::Series nodes{"stationary agents", plot::Style::kPoints}, labels{"", plot::Style::kLabels};
+    for (const auto& s : spec.stationary) {
+      nodes.x.push_back(s.position.x()), nodes.y.push_back(s.position.y());
+      labels.x.push_back(s.position.x() + 2), labels.y.push_back(s.position.y() + 2);
+      labels.labels.push_back(std::to_string(s.id));
+    }
+    nodes.color = "black", nodes.point_size = 1.5;
+    panel.series.push_back(nodes);
+    panel.series.push_back(labels);
+    if (spec.has_base) {
+      plot::Series base{"base", plot::Style::kPoints, {spec.base.x()}, {spec.base.y()}};
+      base.point_type = 5, base.point_size = 2, base.color = "red";
+      panel.series.push_back(base);
+    }
+    f.Save(out_dir + "/tracks.png");
+  }
+  {
+    plot::Figure f("fuel on board");
+    plot::Panel& panel = f.AddPanel({"", "time", "fuel", {}});
+    panel.series = fuel;
+    f.Save(out_dir + "/fuel.png");
+  }
+  j["success"] = true;
+  out::WriteJson(out_dir + "/report.json", j);
+  if (!json_path.empty()) out::WriteJson(json_path, j);
+  std::cout << "report: " << out_dir << "/{report.json,slack.png,tracks.png,fuel.png}\n";
+  return 0;
+}
+
+}  // namespace
+VIGIL_COMMAND("report", "metrics and plots (slack, tracks, fuel) of a recording", &Report);
+}  // namespace vigil::cmd
