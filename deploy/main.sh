@@ -1,11 +1,10 @@
 #!/usr/bin/env bash
-# The main job: sets up, builds and runs vigil. Until the DDS process set lands this is the
-# persistent visitation of seed §3.1 on example A (two-step max-min heuristic), writing
-# out/visit/{trace.csv,slack.png,result.json} and printing the outcome.
+# The main job: sets up, builds and runs vigil's DDS process set on the shipped visitation-team
+# scenario (world, 6 sensors, 2 UAV agents, planner, logger: 11 processes on one host), which ends
+# with out/launch/{run.vrec,manifest.json} and a printed summary; then the report's plots.
 #   usage: deploy/main.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash deploy/setup.sh && bash deploy/build.sh
 BUILD_DIR=${VIGIL_BUILD_DIR:-build}
-mkdir -p out/visit
-"$BUILD_DIR/tools/vigil" visit sim/scenarios/visitation-A.json --heuristic mm2 --csv out/visit/trace.csv --plot out/visit/slack.png --json out/visit/result.json
+"$BUILD_DIR/tools/vigil" launch sim/scenarios/visitation-team.json --out out/launch

@@ -92,7 +92,7 @@ void Spawn(Child& c) {
 int Launch(const std::vector<std::string>& args) {
   cli::ArgParser p("vigil launch",
                    "run a mission as a DDS process set (one process per participant)");
-  std::string scenario, variant, out_dir = "out/launch", profile, json_path;
+  std::string scenario, variant, out_dir = "out/launch", profile, json_path, external;
   int domain = 17;
   double rate = 0, mission_time = 0, discovery_timeout = 30;
   p.Positional("SCENARIO", "scenario file (JSON)", &scenario);
@@ -108,6 +108,9 @@ int Launch(const std::vector<std::string>& args) {
   p.Option("discovery-timeout", "seconds every process may take to find the others",
            &discovery_timeout);
   p.Option("json", "write the summary as JSON", &json_path);
+  p.Option("external",
+           "a participant you start yourself (e.g. agent/2: tools/external_agent_example)",
+           &external);
   p.Parse(args);
   if (p.help_requested()) {
     std::cout << p.Usage();
@@ -125,7 +128,12 @@ int Launch(const std::vector<std::string>& args) {
   std::filesystem::remove(vrec);
 
   std::vector<Child> children;
+  bool external_found = external.empty();
   for (const auto& proc : sim::PlanProcesses(spec)) {
+    if (proc.name == external) {
+      external_found = true;
+      continue;
+    }
     Child c;
     c.name = proc.name;
     c.argv = {bin + "/vigil-" + sim::RoleName(proc.role),
@@ -163,6 +171,8 @@ int Launch(const std::vector<std::string>& args) {
     children.push_back(std::move(c));
   }
 
+  if (!external_found)
+    throw cli::UsageError("--external: this run has no participant named '" + external + "'");
   g_interrupt = false;
   struct sigaction sa {};
   sa.sa_handler = OnSignal;
@@ -178,6 +188,9 @@ int Launch(const std::vector<std::string>& args) {
   out::WriteJson(out_dir + "/processes.json", {{"processes", procs}, {"launcher_pid", getpid()}});
   std::cerr << "vigil launch: " << children.size() << " processes on domain " << domain
             << " (logs in " << out_dir << "/logs)\n";
+  if (!external.empty())
+    std::cerr << "vigil launch: waiting for the external participant " << external << " on domain "
+              << domain << "\n";
 
   Child& world = children.front();
   using Clock = std::chrono::steady_clock;

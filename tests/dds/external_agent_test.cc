@@ -1,0 +1,56 @@
+// A mobile agent written only against the IDL-generated types (tools/external_agent_example) takes
+// the place of agent/2 in a central process set and is commanded by the planner.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+
+#include <chrono>
+#include <set>
+#include <thread>
+
+#include "services/io/recording.h"
+#include "tests/support/test_support.h"
+#include "tools/common/run_summary.h"
+
+namespace vigil {
+namespace {
+
+TEST(ExternalAgent, JoinsACentralSetAsAgent2AndVisitsWhereThePlannerSendsIt) {
+  test::ScratchDir dir("dds-external");
+  const std::string profile = test::SourcePath("deploy/profiles/vigil.xml");
+  const auto bg = test::RunShell(
+      "{ " + std::string(VIGIL_CLI) + " launch " + test::SourcePath("sim/scenarios/visitation-team.json") +
+      " --variant central --domain 127 --mission-time 30 --external agent/2 --out " + dir.path() +
+      " --profile " + profile + " > " + dir.File("launch.out") + " 2> " + dir.File("launch.err") +
+      "; echo $? > " + dir.File("launch.rc") + "; } & echo $!");
+  const int launcher = std::stoi(bg.out);
+  const auto agent = test::RunShell(
+      std::string(VIGIL_BINARY_DIR) +
+      "/tools/external_agent_example/vigil_external_agent --id 2 --domain 127 --profile " +
+      profile);
+  EXPECT_EQ(agent.exit_code, 0) << agent.err;
+  for (int i = 0; i < 300 && kill(launcher, 0) == 0; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  ASSERT_NE(kill(launcher, 0), 0) << "vigil launch did not finish";
+  EXPECT_EQ(test::ReadTextFile(dir.File("launch.rc")), "0\n")
+      << test::ReadTextFile(dir.File("launch.err"));
+  const auto rec = io::ReadRecording(dir.File("run.vrec"));
+  ASSERT_TRUE(rec.has_end);
+  EXPECT_EQ(rec.end.reason(), "completed");
+  std::set<std::int32_t> visited_by_2;
+  std::size_t commands_to_2 = 0;
+  for (const auto& r : rec.records) {
+    if (r.has_agent_command() && r.agent_command().agent() == 2) ++commands_to_2;
+    if (r.has_sensor_query() && r.sensor_query().agent() == 2)
+      visited_by_2.insert(r.sensor_query().stationary());
+  }
+  EXPECT_GT(commands_to_2, 2u);
+  EXPECT_GT(visited_by_2.size(), 1u);
+  const auto spec = runsum::SpecOfRecording(rec, dir.File("run.vrec"));
+  const auto m = runsum::MetricsOfRecording(rec, spec);
+  EXPECT_TRUE(m.AllVisited());
+  EXPECT_EQ(m.missed_deadlines, 0u);
+}
+
+}  // namespace
+}  // namespace vigil

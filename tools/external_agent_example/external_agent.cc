@@ -1,0 +1,310 @@
+// An external mobile agent for a vigil process set (central variant): it takes the place of
+// "agent/ID", flies where the planner sends it, and follows the lock-step protocol of
+// docs/protocol.md. Only the IDL-generated types and Fast DDS are used.
+//   usage: vigil_external_agent --id ID [--domain N] [--profile deploy/profiles/vigil.xml]
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <map>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include "vigilPubSubTypes.h"
+
+using namespace eprosima::fastdds::dds;
+using RC = eprosima::fastrtps::types::ReturnCode_t;
+
+namespace {
+
+volatile std::sig_atomic_t g_stop = 0;
+void OnSignal(int) { g_stop = 1; }
+
+const std::uint64_t kReady = ~std::uint64_t{0};
+enum {
+  kAgentStateTopic = 2,
+  kAgentCommandTopic = 3,
+  kSensorQueryTopic = 4,
+  kStepDoneTopic = 1,
+  kTopics = 8
+};
+
+// What the readers received, guarded by one mutex.
+struct Inbox {
+  std::mutex mu;
+  std::condition_variable cv;
+  bool has_config = false;
+  vigil_idl::MissionConfig config;
+  std::map<std::uint64_t, vigil_idl::Clock> clocks;
+  std::map<std::uint64_t, std::vector<vigil_idl::AgentCommand>> commands;  // by step
+};
+
+template <typename T, typename F>
+class Listener : public DataReaderListener {
+ public:
+  Listener(Inbox* in, F f) : in_(in), f_(f) {}
+  void on_data_available(DataReader* r) override {
+    T s;
+    SampleInfo info;
+    while (r->take_next_sample(&s, &info) == RC::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      std::lock_guard<std::mutex> lock(in_->mu);
+      f_(*in_, s);
+      in_->cv.notify_all();
+    }
+  }
+
+ private:
+  Inbox* in_;
+  F f_;
+};
+template <typename T, typename F>
+Listener<T, F>* MakeListener(Inbox* in, F f) {
+  return new Listener<T, F>(in, f);
+}
+
+bool Wait(Inbox& in, double seconds, const std::function<bool()>& ready) {
+  std::unique_lock<std::mutex> lock(in.mu);
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (!ready()) {
+    if (g_stop || std::chrono::steady_clock::now() > until) return false;
+    in.cv.wait_for(lock, std::chrono::milliseconds(20));
+  }
+  return true;
+}
+
+int Matched(DataWriter* w) {
+  PublicationMatchedStatus s;
+  w->get_publication_matched_status(s);
+  return s.current_count;
+}
+int Matched(DataReader* r) {
+  SubscriptionMatchedStatus s;
+  r->get_subscription_matched_status(s);
+  return s.current_count;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int domain = 17;
+  unsigned id = 0;
+  std::string profile = "deploy/profiles/vigil.xml";
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (!std::strcmp(argv[i], "--domain"))
+      domain = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--id"))
+      id = static_cast<unsigned>(std::atoi(argv[i + 1]));
+    else if (!std::strcmp(argv[i], "--profile"))
+      profile = argv[i + 1];
+  }
+  if (id == 0) {
+    std::fprintf(stderr, "usage: vigil_external_agent --id ID [--domain N] [--profile FILE]\n");
+    return 2;
+  }
+  std::signal(SIGINT, OnSignal);
+  std::signal(SIGTERM, OnSignal);
+  const std::string me = "agent/" + std::to_string(id);
+
+  auto* factory = DomainParticipantFactory::get_instance();
+  if (factory->load_XML_profiles_file(profile) != RC::RETCODE_OK) {
+    std::fprintf(stderr, "%s: cannot load profile %s\n", me.c_str(), profile.c_str());
+    return 2;
+  }
+  DomainParticipantQos pqos;
+  factory->get_participant_qos_from_profile("vigil_participant", pqos);
+  pqos.name(me);
+  DomainParticipant* part = factory->create_participant(domain, pqos);
+  if (part == nullptr) return 1;
+  Publisher* pub = part->create_publisher(PUBLISHER_QOS_DEFAULT);
+  Subscriber* sub = part->create_subscriber(SUBSCRIBER_QOS_DEFAULT);
+  auto topic = [&](const char* name, TopicDataType* t) {
+    TypeSupport ts(t);
+    ts.register_type(part);
+    return part->create_topic(name, ts.get_type_name(), TOPIC_QOS_DEFAULT);
+  };
+  Topic* t_config = topic("vigil/MissionConfig", new vigil_idl::MissionConfigPubSubType());
+  Topic* t_clock = topic("vigil/Clock", new vigil_idl::ClockPubSubType());
+  Topic* t_done = topic("vigil/StepDone", new vigil_idl::StepDonePubSubType());
+  Topic* t_state = topic("vigil/AgentState", new vigil_idl::AgentStatePubSubType());
+  Topic* t_cmd = topic("vigil/AgentCommand", new vigil_idl::AgentCommandPubSubType());
+  Topic* t_query = topic("vigil/SensorQuery", new vigil_idl::SensorQueryPubSubType());
+
+  Inbox in;
+  auto* l_config =
+      MakeListener<vigil_idl::MissionConfig>(&in, [](Inbox& b, const vigil_idl::MissionConfig& c) {
+        if (!b.has_config) b.config = c, b.has_config = true;
+      });
+  auto* l_clock = MakeListener<vigil_idl::Clock>(
+      &in, [](Inbox& b, const vigil_idl::Clock& c) { b.clocks[c.step()] = c; });
+  auto* l_cmd =
+      MakeListener<vigil_idl::AgentCommand>(&in, [](Inbox& b, const vigil_idl::AgentCommand& c) {
+        b.commands[c.stamp().step()].push_back(c);
+      });
+  DataReader* r_config =
+      sub->create_datareader_with_profile(t_config, "vigil_config_reader", l_config);
+  if (!Wait(in, 30, [&] { return in.has_config; })) {
+    std::fprintf(stderr, "%s: no MissionConfig on domain %d (is the world running?)\n", me.c_str(),
+                 domain);
+    return 1;
+  }
+  vigil_idl::MissionConfig cfg;
+  {
+    std::lock_guard<std::mutex> lock(in.mu);
+    cfg = in.config;
+  }
+  const vigil_idl::MobileConfig* mine = nullptr;
+  for (const auto& m : cfg.mobile())
+    if (m.id() == id) mine = &m;
+  if (mine == nullptr || cfg.variant() != "central") {
+    std::fprintf(stderr, "%s: the run has no mobile agent %u or is not central\n", me.c_str(), id);
+    return 2;
+  }
+  std::map<int, std::pair<double, double>> node;  // id -> position; 0 = base
+  node[0] = {cfg.base_x(), cfg.base_y()};
+  for (const auto& s : cfg.stationary()) node[static_cast<int>(s.id())] = {s.x(), s.y()};
+  int sensors = 0;
+  for (const auto& p : cfg.participants()) sensors += p.rfind("sensor/", 0) == 0;
+
+  DataReader* r_clock = sub->create_datareader_with_profile(t_clock, "vigil_reader", l_clock);
+  DataReader* r_cmd = sub->create_datareader_with_profile(t_cmd, "vigil_reader", l_cmd);
+  DataWriter* w_state = pub->create_datawriter_with_profile(t_state, "vigil_writer");
+  DataWriter* w_query = pub->create_datawriter_with_profile(t_query, "vigil_writer");
+  DataWriter* w_done = pub->create_datawriter_with_profile(t_done, "vigil_writer");
+  // Matching: world + planner + logger read AgentState; sensors + logger read SensorQuery.
+  const bool matched = Wait(in, 30, [&] {
+    return Matched(w_state) >= 3 && Matched(w_query) >= sensors + 1 && Matched(w_done) >= 2 &&
+           Matched(r_clock) >= 1 && Matched(r_cmd) >= 1;
+  });
+  if (!matched) {
+    std::fprintf(stderr, "%s: endpoints did not match within 30 s\n", me.c_str());
+    return 1;
+  }
+  std::uint64_t seq = 0;
+  auto stamp = [&](vigil_idl::Stamp& s, std::uint64_t step) {
+    s.step(step), s.time(static_cast<double>(step) * cfg.step()), s.source(me), s.seq(seq++);
+    s.wall_ns(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                  std::chrono::system_clock::now().time_since_epoch())
+                  .count());
+  };
+  {
+    vigil_idl::StepDone ready;
+    stamp(ready.stamp(), kReady);
+    seq = 0;  // the ready announcement is not part of the run
+    ready.participant(me), ready.step(kReady);
+    w_done->write(&ready);
+  }
+
+  // The agent: straight lines at constant speed, fuel burnt in flight and while waiting away from
+  // the base, refuelled at the base.
+  vigil_idl::AgentState s;
+  s.agent(id), s.at(mine->start_node()), s.destination(-1), s.needs_command(true);
+  s.x(node[mine->start_node()].first), s.y(node[mine->start_node()].second);
+  s.fuel(mine->fuel_capacity() > 0 ? mine->initial_fuel() : 0.0);
+  const double dt = cfg.step();
+  auto burn = [&](double t) {
+    if (mine->fuel_capacity() <= 0) return;
+    s.fuel(s.fuel() - t * mine->consumption_rate());
+    s.fuel_used(s.fuel_used() + t * mine->consumption_rate());
+  };
+  for (std::uint64_t k = 0;; ++k) {
+    vigil_idl::Clock clock;
+    if (!Wait(in, 60, [&] { return in.clocks.count(k) > 0; })) break;
+    std::vector<vigil_idl::AgentCommand> cmds;
+    {
+      std::lock_guard<std::mutex> lock(in.mu);
+      clock = in.clocks[k];
+    }
+    if (k > 0 && !clock.free_running()) {
+      const auto want =
+          clock.expected().size() > kAgentCommandTopic ? clock.expected()[kAgentCommandTopic] : 0u;
+      Wait(in, 30, [&] { return in.commands[k - 1].size() >= want; });
+    }
+    {
+      std::lock_guard<std::mutex> lock(in.mu);
+      cmds = in.commands[k - (k > 0)];
+      if (k > 0) in.commands.erase(k - 1);
+      in.clocks.erase(k);
+    }
+    std::uint32_t published[kTopics] = {0};
+    if (!clock.final()) {
+      bool reached = false;
+      if (k > 0) {  // move from (k-1)dt to k dt
+        const double t0 = static_cast<double>(k - 1) * dt;
+        if (s.destination() < 0 || s.out_of_fuel()) {
+          if (s.at() != 0 && !s.out_of_fuel()) burn(dt);
+        } else {
+          const auto [tx, ty] = node[s.destination()];
+          const double rem = std::hypot(tx - s.x(), ty - s.y());
+          const double fly = std::min(dt, rem / mine->speed());
+          s.at(-1);
+          s.distance(s.distance() + fly * mine->speed());
+          burn(fly);
+          if (fly * mine->speed() < rem) {
+            s.x(s.x() + (tx - s.x()) * fly * mine->speed() / rem),
+                s.y(s.y() + (ty - s.y()) * fly * mine->speed() / rem);
+          } else {
+            s.x(tx), s.y(ty), s.at(s.destination()), s.destination(-1), s.arrival_time(t0 + fly);
+            if (s.at() == 0) {
+              if (mine->fuel_capacity() > 0) s.fuel(mine->fuel_capacity());
+              s.refuels(s.refuels() + 1);
+            } else {
+              burn(dt - fly);
+              reached = true;
+            }
+          }
+        }
+      }
+      for (const auto& c : cmds)
+        if (c.agent() == id) {
+          s.destination(c.destination());
+          const auto now = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                               std::chrono::system_clock::now().time_since_epoch())
+                               .count();
+          s.command_latency_ns(now - c.sent_wall_ns());
+        }
+      if (s.destination() == s.at()) s.destination(-1);
+      s.needs_command(s.at() >= 0 && s.destination() < 0);
+      if (reached) {
+        vigil_idl::SensorQuery q;
+        stamp(q.stamp(), k);
+        q.agent(id), q.stationary(static_cast<unsigned>(s.at())), q.time(s.arrival_time());
+        w_query->write(&q);
+        ++published[kSensorQueryTopic];
+      }
+      stamp(s.stamp(), k);
+      w_state->write(&s);
+      ++published[kAgentStateTopic];
+    }
+    vigil_idl::StepDone done;
+    stamp(done.stamp(), k);
+    ++published[kStepDoneTopic];
+    done.participant(me), done.step(k),
+        done.published(std::vector<std::uint32_t>(published, published + kTopics));
+    w_done->write(&done);
+    if (clock.final()) break;
+  }
+  w_done->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5, 0));
+  part->delete_contained_entities();
+  factory->delete_participant(part);
+  delete l_config;
+  delete l_clock;
+  delete l_cmd;
+  (void)r_config;
+  return g_stop ? 130 : 0;
+}
