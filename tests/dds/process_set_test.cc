@@ -72,7 +72,7 @@ INSTANTIATE_TEST_SUITE_P(Variants, ProcessSetTest,
 int LaunchInBackground(const test::ScratchDir& dir, int domain) {
   const auto r = test::RunShell(
       std::string(VIGIL_CLI) + " launch " + test::SourcePath(kScenario) + " --domain " +
-      std::to_string(domain) + " --mission-time 100000 --out " + dir.path() + " --profile " +
+      std::to_string(domain) + " --mission-time 100000 --discovery-timeout 90 --out " + dir.path() + " --profile " +
       Profile() + " > " + dir.File("launch.out") + " 2> " + dir.File("launch.err") + " & echo $!");
   return std::stoi(r.out);
 }
