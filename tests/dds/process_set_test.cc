@@ -26,7 +26,7 @@ std::string Profile() { return test::SourcePath("deploy/profiles/vigil.xml"); }
 test::CommandResult Launch(const test::ScratchDir& dir, int domain, const std::string& variant,
                            const std::string& mission_time) {
   return test::RunVigil({"launch", test::SourcePath(kScenario), "--variant", variant, "--domain",
-                         std::to_string(domain), "--mission-time", mission_time, "--out",
+                         std::to_string(domain), "--mission-time", mission_time, "--discovery-timeout", "90", "--out",
                          dir.path(), "--profile", Profile()});
 }
 
