@@ -8,3 +8,4 @@ cd "$(dirname "$0")/.."
 bash deploy/setup.sh && bash deploy/build.sh
 BUILD_DIR=${VIGIL_BUILD_DIR:-build}
 "$BUILD_DIR/tools/vigil" launch sim/scenarios/visitation-team.json --out out/launch
+"$BUILD_DIR/tools/vigil" report out/launch/run.vrec --out out/launch/report

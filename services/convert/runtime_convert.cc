@@ -1,5 +1,6 @@
 #include "services/convert/runtime_convert.h"
 
+#include "services/convert/sensor_entries.h"
 #include "services/io/input_error.h"
 #include "services/io/json_message.h"
 #include "sim/mission.h"
@@ -10,9 +11,12 @@ sim::MissionSpec ToMissionSpec(const pb::Scenario& sc, const std::string& source
   sim::MissionSpec s;
   s.name = sc.name();
   s.seed = sc.seed();
-  for (const auto& st : sc.stationary())
+  const auto sensors = SensorEntries(sc);  // road junctions carry no sensor: not visited
+  for (const auto& entry : sensors) {
+    const auto& st = *entry.agent;
     s.stationary.push_back(
         {st.id(), st.name(), Point2(st.position().x(), st.position().y()), st.deadline()});
+  }
   for (int i = 0; i < sc.depots_size(); ++i) {
     const auto& d = sc.depots(i);
     if (!d.is_base()) continue;
@@ -51,8 +55,8 @@ sim::MissionSpec ToMissionSpec(const pb::Scenario& sc, const std::string& source
     throw io::InputError(source, "runtime.mission",
                          "expected one of: " + names + ", got \"" + s.runtime.mission + "\"");
   }
-  if (auto e = s.Validate()) throw io::InputError(source, *e);
-  if (auto e = mission->Validate(s)) throw io::InputError(source, *e);
+  if (auto e = s.Validate()) throw io::InputError(source, ToFileIndex(*e, sensors));
+  if (auto e = mission->Validate(s)) throw io::InputError(source, ToFileIndex(*e, sensors));
   return s;
 }
 

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "scenario.pb.h"
+#include "services/convert/runtime_convert.h"
 #include "services/convert/visitation_convert.h"
 #include "services/io/input_error.h"
 #include "services/io/json_message.h"
@@ -37,6 +38,15 @@ TEST(SensorEntries, VisitationSkipsJunctions) {
   EXPECT_EQ(v.problem.objects[0].id, 1u);
   EXPECT_EQ(v.problem.objects[1].id, 3u);
   EXPECT_EQ(v.problem.objects[2].id, 4u);
+}
+
+TEST(SensorEntries, RuntimeMissionSkipsJunctions) {
+  std::string json = WithDeadline("20");
+  json.insert(json.rfind('}'),
+              R"(, "depots": [{"id": 1, "position": {"x": 2, "y": 2}, "is_base": true}])");
+  const auto spec = ToMissionSpec(Parse(json), "junctions.json");
+  ASSERT_EQ(spec.stationary.size(), 3u);
+  EXPECT_EQ(spec.stationary[1].id, 3u);
 }
 
 TEST(SensorEntries, ErrorsNameTheIndexInTheFile) {
