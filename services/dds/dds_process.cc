@@ -118,6 +118,20 @@ int Fail(const std::string& name, const std::string& what, int code) {
   return code;
 }
 
+/// Joins the domain; on failure prints why and returns the exit code (2: bad profile or
+/// arguments, 1: anything else), else 0.
+int OpenTransport(const ProcessOptions& o, const std::string& self,
+                  std::unique_ptr<DdsTransport>* tr) {
+  try {
+    *tr = std::make_unique<DdsTransport>(o.domain, self, o.profile);
+  } catch (const std::invalid_argument& e) {
+    return Fail(self, e.what(), 2);
+  } catch (const std::exception& e) {
+    return Fail(self, e.what(), 1);
+  }
+  return 0;
+}
+
 }  // namespace
 
 void InstallStopHandlers() {
@@ -152,13 +166,7 @@ int RunWorld(const ProcessOptions& o) {
     if (p.role != sim::Role::kWorld) members.push_back(p.name);
   }
   std::unique_ptr<DdsTransport> tr;
-  try {
-    tr = std::make_unique<DdsTransport>(o.domain, self, o.profile);
-  } catch (const std::invalid_argument& e) {
-    return Fail(self, e.what(), 2);
-  } catch (const std::exception& e) {
-    return Fail(self, e.what(), 1);
-  }
+  if (const int rc = OpenTransport(o, self, &tr)) return rc;
   sim::ProcessHost host(self, true, sim::MakeComponents(plan.front(), spec, nullptr));
   const auto ep = EndpointsOf(plan.front(), spec);
   tr->CreateEndpoints(ep.pubs, ep.subs);
@@ -318,13 +326,7 @@ int RunWorld(const ProcessOptions& o) {
 int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const ProcessOptions& o) {
   const std::string self = MemberName(role, ids);
   std::unique_ptr<DdsTransport> tr;
-  try {
-    tr = std::make_unique<DdsTransport>(o.domain, self, o.profile);
-  } catch (const std::invalid_argument& e) {
-    return Fail(self, e.what(), 2);
-  } catch (const std::exception& e) {
-    return Fail(self, e.what(), 1);
-  }
+  if (const int rc = OpenTransport(o, self, &tr)) return rc;
   tr->SubscribeConfig();
   RunConfig config;
   if (!tr->Wait([&](Received& rx) { return rx.has_config; }, o.discovery_timeout, &g_stop)) {
