@@ -47,7 +47,13 @@ foreach(dir ${_areas})
   endif()
   add_dependencies(${exe} vigil)
   vigil_warnings(${exe})
-  gtest_discover_tests(${exe} PROPERTIES LABELS ${area} DISCOVERY_TIMEOUT 60)
+  if(area STREQUAL "dds")
+    # Process sets start 11 processes each: run them one at a time so that two sets never fight
+    # for the 2 cores during discovery (a set that started next to two others once took > 60 s).
+    gtest_discover_tests(${exe} PROPERTIES LABELS ${area} RUN_SERIAL TRUE DISCOVERY_TIMEOUT 60)
+  else()
+    gtest_discover_tests(${exe} PROPERTIES LABELS ${area} DISCOVERY_TIMEOUT 60)
+  endif()
 endforeach()
 
 if(VIGIL_BUILD_BENCHMARKS)

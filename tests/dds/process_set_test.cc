@@ -77,9 +77,10 @@ int LaunchInBackground(const test::ScratchDir& dir, int domain) {
   return std::stoi(r.out);
 }
 
-// Waits until the recording holds more than `records` records (the set is running).
+// Waits until the recording holds more than `records` records (the set is running). The bound
+// exceeds launch's --discovery-timeout (90 s), so a slow discovery fails in launch, not here.
 bool WaitForRecords(const test::ScratchDir& dir, std::size_t records) {
-  for (int i = 0; i < 600; ++i) {
+  for (int i = 0; i < 1200; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
     try {
       if (std::filesystem::exists(dir.File("run.vrec")) &&
@@ -92,6 +93,12 @@ bool WaitForRecords(const test::ScratchDir& dir, std::size_t records) {
 }
 
 bool Alive(int pid) { return kill(pid, 0) == 0; }
+
+// What launch and every process said, for the failure message of a set that did not run.
+std::string SetLogs(const test::ScratchDir& dir) {
+  return test::ReadTextFile(dir.File("launch.err")) +
+         test::RunShell("tail -n 5 " + dir.path() + "/logs/* 2>&1").out;
+}
 
 int WaitExit(int pid) {
   for (int i = 0; i < 600 && Alive(pid); ++i)
@@ -119,7 +126,7 @@ TEST(ProcessSetStop, SigintStopsEveryProcessAndClosesTheRecording) {
   test::ScratchDir dir("dds-sigint");
   const auto shm_before = ShmEntries();
   const int launcher = LaunchInBackground(dir, 123);
-  ASSERT_TRUE(WaitForRecords(dir, 500)) << test::ReadTextFile(dir.File("launch.err"));
+  ASSERT_TRUE(WaitForRecords(dir, 500)) << SetLogs(dir);
   const auto children = ChildPids(dir);
   ASSERT_EQ(kill(launcher, SIGINT), 0);
   ASSERT_EQ(WaitExit(launcher), 0) << "vigil launch did not stop";
@@ -144,7 +151,7 @@ TEST(ProcessSetStop, SigintStopsEveryProcessAndClosesTheRecording) {
 TEST(ProcessSetStop, ADeadParticipantEndsTheRunWithAClearErrorAndAnIntactRecording) {
   test::ScratchDir dir("dds-dead");
   const int launcher = LaunchInBackground(dir, 124);
-  ASSERT_TRUE(WaitForRecords(dir, 500)) << test::ReadTextFile(dir.File("launch.err"));
+  ASSERT_TRUE(WaitForRecords(dir, 500)) << SetLogs(dir);
   const auto agent = ChildPids(dir, "agent/2");
   ASSERT_EQ(agent.size(), 1u);
   ASSERT_EQ(kill(agent[0], SIGKILL), 0);
