@@ -76,3 +76,28 @@ TEST(VigilCli, VersionPrintsRevision) {
 
 }  // namespace
 }  // namespace vigil::cli
+
+namespace vigil::cli {
+namespace {
+
+TEST(ArgParser, HelpIsAnExceptionCarryingTheUsage) {
+  Fixture f;
+  try {
+    f.parser.Parse({"--help"});
+    FAIL() << "no HelpRequested";
+  } catch (const HelpRequested& h) {
+    EXPECT_NE(std::string(h.usage()).find("--heuristic edf|mm1"), std::string::npos);
+  }
+}
+
+TEST(VigilCli, EverySubCommandAnswersHelpWithUsageAndExitZero) {
+  for (const char* cmd : {"visit", "tours", "place", "marsupial", "run", "launch", "record",
+                          "report", "sweep"}) {
+    const auto r = test::RunVigil({cmd, "--help"});
+    EXPECT_EQ(r.exit_code, 0) << cmd << ": " << r.err;
+    EXPECT_NE(r.out.find("usage: vigil"), std::string::npos) << cmd << ": " << r.out;
+  }
+}
+
+}  // namespace
+}  // namespace vigil::cli

@@ -75,8 +75,9 @@ void ArgParser::Option(const std::string& name, const std::string& help, std::st
 }
 
 void ArgParser::Option(const std::string& name, const std::string& help, double* out) {
-  Add({name, help, Show(*out), "NUMBER", false, false, {},
-       [out, name](const std::string& v) { *out = ParseDouble(v, "--" + name); }});
+  Add({name, help, Show(*out), "NUMBER", false, false, {}, [out, name](const std::string& v) {
+         *out = ParseDouble(v, "--" + name);
+       }});
 }
 
 void ArgParser::Option(const std::string& name, const std::string& help, int* out) {
@@ -135,8 +136,7 @@ void ArgParser::Parse(const std::vector<std::string>& args) {
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "--help" || a == "-h") {
-      help_requested_ = true;
-      return;
+      throw HelpRequested(Usage());
     }
     if (a.size() > 2 && a.rfind("--", 0) == 0) {
       std::string name = a.substr(2), value;
@@ -151,7 +151,8 @@ void ArgParser::Parse(const std::vector<std::string>& args) {
       if (s->is_switch) {
         if (inline_value) throw UsageError("--" + name + " takes no value");
       } else if (!inline_value) {
-        if (i + 1 >= args.size()) throw UsageError("--" + name + " needs a value (" + s->type + ")");
+        if (i + 1 >= args.size())
+          throw UsageError("--" + name + " needs a value (" + s->type + ")");
         value = args[++i];
       }
       if (!s->choices.empty() &&

@@ -19,6 +19,14 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// `--help` or `-h` was given: `vigil` prints usage() on stdout and exits with code 0, so no
+/// sub-command has to handle help itself.
+class HelpRequested : public std::runtime_error {
+ public:
+  explicit HelpRequested(const std::string& usage) : std::runtime_error(usage) {}
+  const char* usage() const { return what(); }
+};
+
 class ArgParser {
  public:
   /// `command` is e.g. "vigil visit"; `summary` is one line on what the command does.
@@ -41,9 +49,8 @@ class ArgParser {
   /// Restricts a string option to a set of values.
   void Choices(const std::string& name, std::vector<std::string> allowed);
 
-  /// Parses; throws UsageError. `--help` / `-h` sets help_requested() instead.
+  /// Parses; throws UsageError, or HelpRequested for `--help` / `-h`.
   void Parse(const std::vector<std::string>& args);
-  bool help_requested() const { return help_requested_; }
   /// True when the option was given on the command line.
   bool Given(const std::string& name) const;
 
@@ -68,7 +75,6 @@ class ArgParser {
   std::string command_, summary_;
   std::vector<Spec> specs_;
   std::vector<Pos> positionals_;
-  bool help_requested_ = false;
 };
 
 /// Parses a number of the form the options take; throws UsageError mentioning `what`.

@@ -112,10 +112,6 @@ int Launch(const std::vector<std::string>& args) {
            "a participant you start yourself (e.g. agent/2: tools/external_agent_example)",
            &external);
   p.Parse(args);
-  if (p.help_requested()) {
-    std::cout << p.Usage();
-    return 0;
-  }
   if (domain < 0 || domain > 232) throw cli::UsageError("--domain: expected 0..232");
   sim::MissionSpec spec = convert::LoadMissionSpec(scenario);
   if (!variant.empty()) sim::ParseVariant(variant, &spec.runtime.variant);

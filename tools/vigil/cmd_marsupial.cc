@@ -125,10 +125,6 @@ int Run(const std::vector<std::string>& args) {
   ap.Option("json", "write the result as JSON", &json_path);
   ap.Switch("quiet", "no progress on stderr", &quiet);
   ap.Parse(args);
-  if (ap.help_requested()) {
-    std::printf("%s", ap.Usage().c_str());
-    return 0;
-  }
   if (starts < 0) throw cli::UsageError("--starts: expected an integer >= 0");
   if (grid < 0) throw cli::UsageError("--grid: expected an integer >= 0");
   if (time_limit < 0 || !std::isfinite(time_limit))

@@ -221,10 +221,6 @@ int RunPlace(const std::vector<std::string>& args) {
            &scenario_path);
   p.Option("json", "write the result as JSON", &json_path);
   p.Parse(args);
-  if (p.help_requested()) {
-    std::cout << p.Usage();
-    return 0;
-  }
   if (k < 1) throw cli::UsageError("--k must be >= 1");
   if (time_limit < 0) throw cli::UsageError("--time-limit must be >= 0");
   if (!scenario_path.empty() && objective == "all") {

@@ -145,10 +145,6 @@ int Record(const std::vector<std::string>& args) {
   p.Option("csv", "export: write CSV here", &csv);
   p.Option("json", "info: summary JSON; export: every record as JSON", &json);
   p.Parse(args);
-  if (p.help_requested()) {
-    std::cout << p.Usage();
-    return 0;
-  }
   if (action == "info") return Info(file, json);
   if (action == "dump") return Dump(file);
   if (action == "export") return Export(file, csv, json);

@@ -21,10 +21,6 @@ int Report(const std::vector<std::string>& args) {
   p.Option("out", "output directory (report.json, slack.png, tracks.png, fuel.png)", &out_dir);
   p.Option("json", "also write the metrics here", &json_path);
   p.Parse(args);
-  if (p.help_requested()) {
-    std::cout << p.Usage();
-    return 0;
-  }
   const auto rec = io::ReadRecording(file);
   const auto spec = runsum::SpecOfRecording(rec, file);
   const auto metrics = runsum::MetricsOfRecording(rec, spec);

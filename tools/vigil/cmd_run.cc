@@ -37,10 +37,6 @@ int RunCommand(const std::vector<std::string>& args) {
   p.Option("json", "write the summary as JSON", &json_path);
   p.Switch("quiet", "no progress", &quiet);
   p.Parse(args);
-  if (p.help_requested()) {
-    std::cout << p.Usage();
-    return 0;
-  }
   if (!in_process)
     throw cli::UsageError("vigil run needs --in-process (a DDS process set is `vigil launch`)");
   std::string json_text;

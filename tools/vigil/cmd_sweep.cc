@@ -279,10 +279,6 @@ int Replay(const std::vector<std::string>& args) {
   p.Option("json", "write the metrics as JSON", &json);
   p.Switch("trace", "print every decision and intruder event", &trace);
   p.Parse(args);
-  if (p.help_requested()) {
-    std::printf("%s", p.Usage().c_str());
-    return 0;
-  }
   auto sc = convert::LoadPursuitScenario(scenario);
   sim::SweepPoint point{depth > 0 ? depth : sc.problem.search_depth,
                         beta > 0 ? beta : sc.problem.beta, gamma > 0 ? gamma : sc.problem.gamma};
@@ -378,10 +374,6 @@ int Bench(const std::vector<std::string>& args) {
   p.Option("budget", "seconds for the deepest-search probe", &budget);
   p.Option("json", "write the table as JSON", &json);
   p.Parse(args);
-  if (p.help_requested()) {
-    std::printf("%s", p.Usage().c_str());
-    return 0;
-  }
   if (runs < 1) throw cli::UsageError("--runs: expected an integer >= 1");
   auto sc = convert::LoadPursuitScenario(scenario);
   nlohmann::json rows = nlohmann::json::array();
@@ -472,10 +464,6 @@ int RunSweepCommand(const std::vector<std::string>& args) {
   p.Option("plot", "plot file (.png or .svg) instead of DIR/capture_index.png", &plot_path);
   p.Switch("quiet", "no progress line", &quiet);
   p.Parse(args);
-  if (p.help_requested()) {
-    std::printf("%s", p.Usage().c_str());
-    return 0;
-  }
   if (depths.empty())
     throw cli::UsageError("--depths: expected a comma-separated list of search depths > 0");
   for (double d : depths) {

@@ -216,10 +216,6 @@ int RunTours(const std::vector<std::string>& args) {
             &seed_pruning);
   ap.Switch("quiet", "no progress on stderr", &quiet);
   ap.Parse(args);
-  if (ap.help_requested()) {
-    std::cout << ap.Usage();
-    return 0;
-  }
   if (top < 0) throw cli::UsageError("--top: expected a count >= 0");
   auto sc = convert::LoadFuelScenario(scenario_path);
   FuelProblem& p = sc.problem;

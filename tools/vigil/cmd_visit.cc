@@ -203,10 +203,6 @@ int RunVisit(const std::vector<std::string>& args) {
   parser.Option("json", "write the outcome here (top-level `success`)", &o.json);
   parser.Switch("quiet", "print nothing (exit code and files only)", &o.quiet);
   parser.Parse(args);
-  if (parser.help_requested()) {
-    std::printf("%s\n", parser.Usage().c_str());
-    return 0;
-  }
   convert::VisitationScenario sc = convert::LoadVisitationScenario(o.scenario);
   if (parser.Given("heuristic")) {
     auto h = visitation::ParseHeuristic(o.heuristic);

@@ -52,6 +52,9 @@ int main(int argc, char** argv) {
     if (c.name != name) continue;
     try {
       return c.run(args);
+    } catch (const cli::HelpRequested& h) {
+      std::cout << h.usage();
+      return 0;
     } catch (const cli::UsageError& e) {
       std::cerr << "vigil " << name << ": " << e.what() << "\n(see: vigil " << name << " --help)\n";
       return 2;

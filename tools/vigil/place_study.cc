@@ -280,10 +280,6 @@ int RunPlaceStudy(const std::vector<std::string>& args) {
   p.Option("json", "write the rows as JSON", &json_path);
   p.Switch("quiet", "no progress output", &quiet);
   p.Parse(args);
-  if (p.help_requested()) {
-    std::cout << p.Usage();
-    return 0;
-  }
   if (runs < 1) throw cli::UsageError("--runs must be >= 1");
   if (jobs < 1 || jobs > 256) throw cli::UsageError("--jobs must be between 1 and 256");
   if (walk < 0 || walk > 10000000) throw cli::UsageError("--walk-steps must be between 0 and 10^7");
