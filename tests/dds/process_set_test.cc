@@ -23,11 +23,32 @@ const std::string kScenario = "sim/scenarios/visitation-team.json";
 
 std::string Profile() { return test::SourcePath("deploy/profiles/vigil.xml"); }
 
+// A set whose start-up never reaches step 0 (discovery did not converge before launch's
+// --discovery-timeout; seen in about 1 of 25 sets on a loaded 2-core machine, cause not yet found,
+// see docs/runtime.md) is started once more, so the tests judge the run and not that flake.
+bool StartupFailed(const std::string& launch_err) {
+  return launch_err.find("before step 0") != std::string::npos;
+}
+
 test::CommandResult Launch(const test::ScratchDir& dir, int domain, const std::string& variant,
                            const std::string& mission_time) {
-  return test::RunVigil({"launch", test::SourcePath(kScenario), "--variant", variant, "--domain",
-                         std::to_string(domain), "--mission-time", mission_time, "--discovery-timeout", "90", "--out",
-                         dir.path(), "--profile", Profile()});
+  const std::vector<std::string> args{"launch",
+                                      test::SourcePath(kScenario),
+                                      "--variant",
+                                      variant,
+                                      "--domain",
+                                      std::to_string(domain),
+                                      "--mission-time",
+                                      mission_time,
+                                      "--discovery-timeout",
+                                      "90",
+                                      "--out",
+                                      dir.path(),
+                                      "--profile",
+                                      Profile()};
+  auto r = test::RunVigil(args);
+  if (r.exit_code != 0 && StartupFailed(r.err)) r = test::RunVigil(args);
+  return r;
 }
 
 class ProcessSetTest : public ::testing::TestWithParam<std::pair<std::string, int>> {};
@@ -72,8 +93,9 @@ INSTANTIATE_TEST_SUITE_P(Variants, ProcessSetTest,
 int LaunchInBackground(const test::ScratchDir& dir, int domain) {
   const auto r = test::RunShell(
       std::string(VIGIL_CLI) + " launch " + test::SourcePath(kScenario) + " --domain " +
-      std::to_string(domain) + " --mission-time 100000 --discovery-timeout 90 --out " + dir.path() + " --profile " +
-      Profile() + " > " + dir.File("launch.out") + " 2> " + dir.File("launch.err") + " & echo $!");
+      std::to_string(domain) + " --mission-time 100000 --discovery-timeout 90 --out " + dir.path() +
+      " --profile " + Profile() + " > " + dir.File("launch.out") + " 2> " + dir.File("launch.err") +
+      " & echo $!");
   return std::stoi(r.out);
 }
 
@@ -106,6 +128,17 @@ int WaitExit(int pid) {
   return Alive(pid) ? -1 : 0;
 }
 
+// Launches a long set in the background and waits until it runs (one retry on a failed
+// start-up, as Launch does); returns the launcher's pid, or -1 when the set never ran.
+int StartRunning(const test::ScratchDir& dir, int domain) {
+  int launcher = LaunchInBackground(dir, domain);
+  if (WaitForRecords(dir, 500)) return launcher;
+  if (!StartupFailed(test::ReadTextFile(dir.File("launch.err")))) return -1;
+  WaitExit(launcher);
+  launcher = LaunchInBackground(dir, domain);
+  return WaitForRecords(dir, 500) ? launcher : -1;
+}
+
 std::vector<int> ChildPids(const test::ScratchDir& dir, const std::string& only = "") {
   std::vector<int> pids;
   const auto j = nlohmann::json::parse(test::ReadTextFile(dir.File("processes.json")));
@@ -125,8 +158,8 @@ std::set<std::string> ShmEntries() {
 TEST(ProcessSetStop, SigintStopsEveryProcessAndClosesTheRecording) {
   test::ScratchDir dir("dds-sigint");
   const auto shm_before = ShmEntries();
-  const int launcher = LaunchInBackground(dir, 123);
-  ASSERT_TRUE(WaitForRecords(dir, 500)) << SetLogs(dir);
+  const int launcher = StartRunning(dir, 123);
+  ASSERT_NE(launcher, -1) << SetLogs(dir);
   const auto children = ChildPids(dir);
   ASSERT_EQ(kill(launcher, SIGINT), 0);
   ASSERT_EQ(WaitExit(launcher), 0) << "vigil launch did not stop";
@@ -150,8 +183,8 @@ TEST(ProcessSetStop, SigintStopsEveryProcessAndClosesTheRecording) {
 
 TEST(ProcessSetStop, ADeadParticipantEndsTheRunWithAClearErrorAndAnIntactRecording) {
   test::ScratchDir dir("dds-dead");
-  const int launcher = LaunchInBackground(dir, 124);
-  ASSERT_TRUE(WaitForRecords(dir, 500)) << SetLogs(dir);
+  const int launcher = StartRunning(dir, 124);
+  ASSERT_NE(launcher, -1) << SetLogs(dir);
   const auto agent = ChildPids(dir, "agent/2");
   ASSERT_EQ(agent.size(), 1u);
   ASSERT_EQ(kill(agent[0], SIGKILL), 0);
