@@ -392,18 +392,32 @@ int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const Proce
   for (std::uint64_t next = 0;; ++next) {
     sim::Clock clock;
     std::string world_problem;
-    const bool got = tr->Wait(
-        [&](Received& rx) {
-          for (const auto& e : rx.by_step[next])
-            if (const auto* c = std::get_if<sim::Clock>(&e.payload)) {
-              clock = *c;
-              return true;
-            }
-          for (const auto& p : rx.problems)
-            if (p.find("Clock") != std::string::npos) world_problem = p;
-          return !world_problem.empty();
-        },
-        clock_timeout, &g_stop);
+    const auto has_clock = [&](Received& rx) {
+      for (const auto& e : rx.by_step[next])
+        if (const auto* c = std::get_if<sim::Clock>(&e.payload)) {
+          clock = *c;
+          return true;
+        }
+      for (const auto& p : rx.problems)
+        if (p.find("Clock") != std::string::npos) world_problem = p;
+      return !world_problem.empty();
+    };
+    bool got = false;
+    if (next == 0) {
+      // Our writer matching the world's reader does not mean the world's reader has matched us
+      // yet; a volatile reader drops what came before its own match. So the ready announcement
+      // is repeated until the world answers with Clock{0} (the world counts each member once).
+      const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(clock_timeout);
+      while (!got && !g_stop && std::chrono::steady_clock::now() < until) {
+        got = tr->Wait(has_clock, kReadyRepeat, &g_stop);
+        if (!got) {
+          ready.wall_ns = sim::WallNanos();
+          tr->Publish(ready);
+        }
+      }
+    } else {
+      got = tr->Wait(has_clock, clock_timeout, &g_stop);
+    }
     if (g_stop) return 130;
     if (!got || !world_problem.empty())
       return Fail(self,

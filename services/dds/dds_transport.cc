@@ -2,6 +2,7 @@
 // compile).
 #include "services/dds/dds_transport.h"
 
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -13,6 +14,7 @@
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
@@ -28,9 +30,14 @@ namespace fdds = eprosima::fastdds::dds;
 using RC = eprosima::fastrtps::types::ReturnCode_t;
 
 struct DdsTransport::Impl {
+  // Lock order: Fast DDS calls listeners with its reader/writer mutex held, and the listeners take
+  // `mu`. So nothing may call into Fast DDS while holding `mu` (a status getter under `mu` once
+  // deadlocked a logger at start-up): matched counts are kept here, written by the listeners.
   std::mutex mu;
   std::condition_variable cv;
   Received rx;
+  std::array<std::atomic<int>, sim::kTopicCount> matched_readers{};  ///< per topic, of our writer
+  std::array<std::atomic<int>, sim::kTopicCount> matched_writers{};  ///< per topic, of our reader
   std::string self;
 
   fdds::DomainParticipant* participant = nullptr;
@@ -40,6 +47,7 @@ struct DdsTransport::Impl {
   std::map<int, fdds::DataWriter*> writers;
   std::map<int, fdds::DataReader*> readers;
   std::vector<std::unique_ptr<fdds::DataReaderListener>> listeners;
+  std::vector<std::unique_ptr<fdds::DataWriterListener>> writer_listeners;
   fdds::Topic* config_topic = nullptr;
   fdds::DataWriter* config_writer = nullptr;
   fdds::DataReader* config_reader = nullptr;
@@ -85,8 +93,25 @@ class SampleListener : public fdds::DataReaderListener {
   }
   void on_subscription_matched(fdds::DataReader*,
                                const fdds::SubscriptionMatchedStatus& s) override {
+    impl_->matched_writers[static_cast<int>(topic_)].store(s.current_count);
+    impl_->cv.notify_all();
     if (s.current_count_change < 0)
       impl_->Problem(std::string("a ") + sim::TopicName(topic_) + " writer left");
+  }
+
+ private:
+  DdsTransport::Impl* impl_;
+  sim::Topic topic_;
+};
+
+// Keeps the matched-reader count of one writer (read by MatchedReaders without calling Fast DDS).
+class MatchCountListener : public fdds::DataWriterListener {
+ public:
+  MatchCountListener(DdsTransport::Impl* impl, sim::Topic topic) : impl_(impl), topic_(topic) {}
+  void on_publication_matched(fdds::DataWriter*,
+                              const fdds::PublicationMatchedStatus& s) override {
+    impl_->matched_readers[static_cast<int>(topic_)].store(s.current_count);
+    impl_->cv.notify_all();
   }
 
  private:
@@ -251,9 +276,11 @@ void DdsTransport::CreateEndpoints(const std::vector<sim::Topic>& pubs,
   for (auto t : pubs) {
     const int i = static_cast<int>(t);
     if (impl_->writers.count(i)) continue;
-    impl_->writers[i] =
-        impl_->publisher->create_datawriter_with_profile(impl_->topics[i], "vigil_writer");
+    auto l = std::make_unique<MatchCountListener>(impl_.get(), t);
+    impl_->writers[i] = impl_->publisher->create_datawriter_with_profile(
+        impl_->topics[i], "vigil_writer", l.get(), fdds::StatusMask::publication_matched());
     if (impl_->writers[i] == nullptr) throw std::runtime_error("profile lacks 'vigil_writer'");
+    impl_->writer_listeners.push_back(std::move(l));
   }
   for (auto t : subs) {
     const int i = static_cast<int>(t);
@@ -283,19 +310,13 @@ void DdsTransport::Loopback(const sim::Envelope& e) {
 }
 
 int DdsTransport::MatchedReaders(sim::Topic t) const {
-  const auto it = impl_->writers.find(static_cast<int>(t));
-  if (it == impl_->writers.end()) return -1;
-  fdds::PublicationMatchedStatus s;
-  it->second->get_publication_matched_status(s);
-  return s.current_count;
+  if (!impl_->writers.count(static_cast<int>(t))) return -1;
+  return impl_->matched_readers[static_cast<int>(t)].load();
 }
 
 int DdsTransport::MatchedWriters(sim::Topic t) const {
-  const auto it = impl_->readers.find(static_cast<int>(t));
-  if (it == impl_->readers.end()) return -1;
-  fdds::SubscriptionMatchedStatus s;
-  it->second->get_subscription_matched_status(s);
-  return s.current_count;
+  if (!impl_->readers.count(static_cast<int>(t))) return -1;
+  return impl_->matched_writers[static_cast<int>(t)].load();
 }
 
 void DdsTransport::Flush(double seconds) {

@@ -21,6 +21,8 @@ namespace vigil::ddsbus {
 
 /// StepDone.step of the "ready" announcement a participant sends before step 0.
 inline constexpr std::uint64_t kReadyStep = ~std::uint64_t{0};
+/// Seconds between repeats of the ready announcement while a member waits for Clock{0}.
+inline constexpr double kReadyRepeat = 0.25;
 
 /// What the transport received, by step. Accessed under the transport's lock (see Wait).
 struct Received {

@@ -2,11 +2,13 @@
 // by side): the full set in both variants checked on its recording, the recording equal to the
 // in-process one, a clean stop on SIGINT, a dead participant detected, and start-up failures named.
 #include <gtest/gtest.h>
+
 #include <signal.h>
 
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <set>
 #include <thread>
 
@@ -23,9 +25,9 @@ const std::string kScenario = "sim/scenarios/visitation-team.json";
 
 std::string Profile() { return test::SourcePath("deploy/profiles/vigil.xml"); }
 
-// A set whose start-up never reaches step 0 (discovery did not converge before launch's
-// --discovery-timeout; seen in about 1 of 25 sets on a loaded 2-core machine, cause not yet found,
-// see docs/runtime.md) is started once more, so the tests judge the run and not that flake.
+// A set whose start-up never reaches step 0 is started once more, and the retry is printed. The
+// two start-up races that used to cause this (a lock-order deadlock and a lost ready announcement,
+// docs/runtime.md) are fixed; the retry stays as a guard for a loaded CI machine.
 bool StartupFailed(const std::string& launch_err) {
   return launch_err.find("before step 0") != std::string::npos;
 }
@@ -47,7 +49,11 @@ test::CommandResult Launch(const test::ScratchDir& dir, int domain, const std::s
                                       "--profile",
                                       Profile()};
   auto r = test::RunVigil(args);
-  if (r.exit_code != 0 && StartupFailed(r.err)) r = test::RunVigil(args);
+  if (r.exit_code != 0 && StartupFailed(r.err)) {
+    std::cerr << "start-up of the set on domain " << domain << " failed; retrying once:\n"
+              << r.err << "\n";
+    r = test::RunVigil(args);
+  }
   return r;
 }
 

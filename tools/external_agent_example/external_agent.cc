@@ -88,6 +88,15 @@ bool Wait(Inbox& in, double seconds, const std::function<bool()>& ready) {
   return true;
 }
 
+bool Poll(double seconds, const std::function<bool()>& ready) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (!ready()) {
+    if (g_stop || std::chrono::steady_clock::now() > until) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return true;
+}
+
 int Matched(DataWriter* w) {
   PublicationMatchedStatus s;
   w->get_publication_matched_status(s);
@@ -187,7 +196,9 @@ int main(int argc, char** argv) {
   DataWriter* w_query = pub->create_datawriter_with_profile(t_query, "vigil_writer");
   DataWriter* w_done = pub->create_datawriter_with_profile(t_done, "vigil_writer");
   // Matching: world + planner + logger read AgentState; sensors + logger read SensorQuery.
-  const bool matched = Wait(in, 30, [&] {
+  // Polled without the inbox lock: Fast DDS calls our listeners (which take that lock) with its
+  // own locks held, so calling a status getter under the inbox lock can deadlock.
+  const bool matched = Poll(30, [&] {
     return Matched(w_state) >= 3 && Matched(w_query) >= sensors + 1 && Matched(w_done) >= 2 &&
            Matched(r_clock) >= 1 && Matched(r_cmd) >= 1;
   });
@@ -203,11 +214,16 @@ int main(int argc, char** argv) {
                   .count());
   };
   {
+    // Announce ready, and repeat it until Clock{0} comes: the world's reader may match our writer
+    // after our writer matched it, and a volatile reader drops what was sent before that.
     vigil_idl::StepDone ready;
     stamp(ready.stamp(), kReady);
     seq = 0;  // the ready announcement is not part of the run
     ready.participant(me), ready.step(kReady);
-    w_done->write(&ready);
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    do w_done->write(&ready);
+    while (!Wait(in, 0.25, [&] { return in.clocks.count(0) > 0; }) && !g_stop &&
+           std::chrono::steady_clock::now() < until);
   }
 
   // The agent: straight lines at constant speed, fuel burnt in flight and while waiting away from
@@ -222,9 +238,16 @@ int main(int argc, char** argv) {
     s.fuel(s.fuel() - t * mine->consumption_rate());
     s.fuel_used(s.fuel_used() + t * mine->consumption_rate());
   };
+  bool lost_world = false;
   for (std::uint64_t k = 0;; ++k) {
     vigil_idl::Clock clock;
-    if (!Wait(in, 60, [&] { return in.clocks.count(k) > 0; })) break;
+    if (!Wait(in, 60, [&] { return in.clocks.count(k) > 0; })) {
+      if (g_stop) break;
+      std::fprintf(stderr, "%s: no Clock for step %llu within 60 s (did the world stop?)\n",
+                   me.c_str(), static_cast<unsigned long long>(k));
+      lost_world = true;
+      break;
+    }
     std::vector<vigil_idl::AgentCommand> cmds;
     {
       std::lock_guard<std::mutex> lock(in.mu);
@@ -306,5 +329,5 @@ int main(int argc, char** argv) {
   delete l_clock;
   delete l_cmd;
   (void)r_config;
-  return g_stop ? 130 : 0;
+  return g_stop ? 130 : lost_world ? 1 : 0;
 }
