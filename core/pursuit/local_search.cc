@@ -93,10 +93,11 @@ class Evaluator {
   double t_end_;
 };
 
-bool Better(const Evaluation& a, const Evaluation& b) {
+bool Better(const PursuitProblem& p, const TeamState& root, const Evaluation& a,
+            const Evaluation& b) {
   if (!a.feasible) return false;
   if (!b.feasible) return true;
-  return BetterPlan(a.cost, a.plan.front(), b.cost, b.plan.front());
+  return BetterPlan(p, root, a.cost, a.plan.front(), b.cost, b.plan.front());
 }
 
 }  // namespace
@@ -127,7 +128,7 @@ PlanResult LocalSearch::Plan(const PursuitProblem& problem, const PlanRequest& r
       ++r.stats.nodes_expanded;
       Evaluation e = eval.Run(work, nullptr);
       if (!e.feasible) ++r.stats.nodes_pruned;
-      if (Better(e, winner)) {
+      if (Better(problem, request.state, e, winner)) {
         winner = std::move(e);
         *best_routes = work;
       }
@@ -165,15 +166,15 @@ PlanResult LocalSearch::Plan(const PursuitProblem& problem, const PlanRequest& r
     Evaluation kappa = eval.Run(routes, &rng);
     ++r.stats.nodes_expanded;
     if (!kappa.feasible) continue;
-    if (Better(kappa, best)) best = kappa;
+    if (Better(problem, request.state, kappa, best)) best = kappa;
     for (int iter = 0;
          !stopped && (problem.local_search_iter == 0 || iter < problem.local_search_iter); ++iter) {
       Routes next_routes = routes;
       Evaluation kappa2 = neighbourhood(routes, kappa, &next_routes);
-      if (!Better(kappa2, kappa)) break;  // converged: the best neighbour is kappa itself
+      if (!Better(problem, request.state, kappa2, kappa)) break;  // converged: the best neighbour is kappa itself
       kappa = std::move(kappa2);
       routes = std::move(next_routes);
-      if (Better(kappa, best)) best = kappa;
+      if (Better(problem, request.state, kappa, best)) best = kappa;
     }
   }
 

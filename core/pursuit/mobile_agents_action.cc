@@ -81,7 +81,7 @@ PlanResult MobileAgentsAction::Plan(const PursuitProblem& problem, const PlanReq
     }
     const TeamAction& first = seq.empty() ? c.action : seq.front();
     if (c.out.next.time >= t_end - kTimeEps) {
-      if (BetterPlan(c.cost, first, best, best_first)) {
+      if (BetterPlan(problem, request.state, c.cost, first, best, best_first)) {
         best = c.cost;
         best_first = first;
         best_plan = seq;

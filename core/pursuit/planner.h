@@ -51,9 +51,18 @@ const char* PlannerName(PlannerKind kind);
 InterceptionModel BuildInterception(const PursuitProblem& problem, const PlanRequest& request,
                                     const StopCondition& stop, std::size_t* path_count);
 
-/// Deterministic order of (cost, first action): lower cost first; costs within a relative 1e-9
-/// are ties, broken by the lexicographically smaller first action.
-bool BetterPlan(double cost, const TeamAction& first, double best_cost,
-                const TeamAction& best_first);
+/// Sum of the slack at `root` of the stationary agents the first action sends idle agents to (or
+/// keeps them loitering at); the base counts as its largest deadline. Smaller = more urgent.
+double FirstActionSlack(const PursuitProblem& problem, const TeamState& root,
+                        const TeamAction& first);
+
+/// Deterministic order of (cost, first action) at decision state `root`: lower cost first; costs
+/// within a relative 1e-9 are ties, broken first by the more urgent first action (smaller
+/// FirstActionSlack: earliest deadline first, the rule of Section 3.1's EDF), then by the
+/// lexicographically smaller first action. Without the urgency rule, a search whose horizon is
+/// shorter than a flight sees every action at the same cost and the lowest-index rule parks the
+/// agents at the first stationary agents for the whole mission (docs/seed-notes.md, Alg. 3.7).
+bool BetterPlan(const PursuitProblem& problem, const TeamState& root, double cost,
+                const TeamAction& first, double best_cost, const TeamAction& best_first);
 
 }  // namespace vigil::pursuit

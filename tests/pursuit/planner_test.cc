@@ -104,6 +104,25 @@ TEST(MobileAgentsAction, TiesBrokenByTheSmallestFirstAction) {
   EXPECT_EQ(again.action, r.action);
 }
 
+TEST(MobileAgentsAction, EqualCostsGoToTheMostUrgentStationaryAgentNotTheLowestIndex) {
+  // A horizon shorter than every flight: no arrival and no overdue slack falls inside it and no
+  // intruder is known, so staying (loitering at 0) and every flight cost the same. The lowest-index
+  // rule would keep the agent at 0 for ever; the urgency rule sends it to the least slack (node 2).
+  PursuitProblem p = testing::SmallProblem(testing::SquareRoads(), 1);
+  p.search_depth = 0.05;
+  PlanRequest req;
+  req.state = InitialState(p);
+  req.state.agents[0] = {0, 0.0, false, 0.0};
+  req.state.slack = {5.0, 4.0, 2.0, 3.0};
+  const PlanResult a = MobileAgentsAction().Plan(p, req, {});
+  ASSERT_EQ(a.action.size(), 1u);
+  EXPECT_EQ(a.action[0], 2);
+  req.seed = 3;
+  const PlanResult l = LocalSearch().Plan(p, req, {});
+  ASSERT_EQ(l.action.size(), 1u);
+  EXPECT_EQ(l.action[0], 2);
+}
+
 TEST(MobileAgentsAction, HugeHorizonHonoursTheStopCondition) {
   PursuitProblem p = testing::SmallProblem(testing::SquareRoads(), 2);
   p.search_depth = 1e6;
