@@ -23,6 +23,7 @@ KnowledgeTracker::KnowledgeTracker(const MissionSpec& spec) {
 void KnowledgeTracker::Absorb(double now, std::span<const Envelope> inbox) {
   k_.time = now;
   k_.reports.clear();
+  k_.events.clear();
   for (const auto& e : inbox) {
     if (const auto* s = std::get_if<AgentState>(&e.payload)) {
       k_.agents[s->agent] = *s;
@@ -34,6 +35,8 @@ void KnowledgeTracker::Absorb(double now, std::span<const Envelope> inbox) {
       }
     } else if (const auto* r = std::get_if<SensorReport>(&e.payload)) {
       k_.reports.push_back(*r);
+    } else if (const auto* ev = std::get_if<MissionEvent>(&e.payload)) {
+      k_.events.push_back(*ev);
     }
   }
 }

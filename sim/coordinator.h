@@ -26,6 +26,7 @@ struct Knowledge {
   std::vector<double> last_visit;  ///< per stationary index: last time an agent was there
   std::map<std::uint32_t, AgentState> agents;  ///< latest state per agent id
   std::vector<SensorReport> reports;           ///< sensor answers relayed in the previous step
+  std::vector<MissionEvent> events;            ///< the world's events of the previous step
 
   /// Slack x_i(time) = r_i - (time - last_visit_i) of stationary index i (3.41).
   double Slack(std::size_t i) const;
@@ -37,7 +38,7 @@ struct Knowledge {
 class KnowledgeTracker {
  public:
   explicit KnowledgeTracker(const MissionSpec& spec);
-  /// Absorbs a step's inbox (AgentState, SensorReport) and sets the decision time.
+  /// Absorbs a step's inbox (AgentState, SensorReport, MissionEvent) and sets the decision time.
   void Absorb(double now, std::span<const Envelope> inbox);
   const Knowledge& knowledge() const { return k_; }
 
@@ -48,6 +49,9 @@ class KnowledgeTracker {
 class Coordinator {
  public:
   virtual ~Coordinator() = default;
+  /// Called every step with the fresh knowledge, before Decide (which runs only when an agent
+  /// waits for a command): a coordinator that learns from reports and events folds them here.
+  virtual void Observe(const Knowledge&) {}
   /// Commands for the agents in `deciding` (ascending ids), decided one after the other so that
   /// later ones see earlier ones' claims. An agent may get no command (it waits a step).
   virtual std::vector<AgentCommand> Decide(const Knowledge& k,

@@ -1,5 +1,6 @@
 #include "sim/mission.h"
 
+#include "sim/pursuit/pursuit_runtime_mission.h"
 #include "sim/visitation/visitation_mission.h"
 
 namespace vigil::sim {
@@ -15,7 +16,7 @@ const std::vector<std::unique_ptr<Mission>>& Missions() {
   static const auto* missions = [] {
     auto* v = new std::vector<std::unique_ptr<Mission>>();
     v->push_back(std::make_unique<VisitationMission>());
-    // Further missions (pursuit) register here.
+    v->push_back(std::make_unique<PursuitRuntimeMission>());
     return v;
   }();
   return *missions;

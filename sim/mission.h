@@ -50,7 +50,7 @@ class Mission {
   virtual Validation Validate(const MissionSpec& spec) const;
 };
 
-/// The mission named `name`, or nullptr. Known: "visitation-team".
+/// The mission named `name`, or nullptr. Known: "visitation-team", "pursuit".
 const Mission* FindMission(const std::string& name);
 /// Names of the known missions, for error messages.
 std::vector<std::string> MissionNames();

@@ -5,6 +5,7 @@
 /// runtime options. Field paths of Validate() use the scenario file's names.
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,10 @@ struct RuntimeSpec {
   double step_timeout = 10.0;
 };
 
+/// The pursuit mission's model (sim/pursuit/pursuit_runtime_mission.h); set only when
+/// `runtime.mission` is "pursuit".
+struct PursuitSetup;
+
 struct MissionSpec {
   std::string name;
   std::uint64_t seed = 0;
@@ -54,6 +59,7 @@ struct MissionSpec {
   bool has_base = false;
   Point2 base = Point2::Zero();
   RuntimeSpec runtime;
+  std::shared_ptr<const PursuitSetup> pursuit;
 
   /// Number of steps: ceil(mission_time / step).
   std::uint64_t Steps() const;

@@ -4,6 +4,11 @@
 
 namespace vigil::sim {
 
+double RunMetrics::CaptureIndex() const {
+  if (intruders == 0) return 0.0;
+  return (static_cast<double>(captured) - static_cast<double>(lost)) / intruders;
+}
+
 bool RunMetrics::AllVisited() const {
   return std::all_of(stationary.begin(), stationary.end(),
                      [](const StationaryMetrics& s) { return s.visits > 0; });
@@ -45,6 +50,10 @@ void MetricsAccumulator::Add(const Envelope& e) {
     } else if (ev->kind == EventKind::kDeadlineMissed && i >= 0) {
       ++m_.stationary[static_cast<std::size_t>(i)].missed;
       ++m_.missed_deadlines;
+    } else if (ev->kind == EventKind::kMission) {
+      if (ev->text == "intruder enter") ++m_.intruders;
+      if (ev->text == "intruder captured") ++m_.captured;
+      if (ev->text == "intruder lost") ++m_.lost;
     }
   } else if (const auto* a = std::get_if<AgentState>(&e.payload)) {
     auto& am = agents_[a->agent];

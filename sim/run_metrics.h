@@ -37,8 +37,12 @@ struct RunMetrics {
   std::vector<StationaryMetrics> stationary;
   std::vector<AgentMetrics> agents;
   std::uint64_t samples = 0;
+  /// Pursuit mission: intruders that entered, were captured, reached the base (MissionEvents).
+  std::uint32_t intruders = 0, captured = 0, lost = 0;
 
   bool AllVisited() const;
+  /// (captured - lost) / intruders, the seed's capture index (§3.3.7); 0 without intruders.
+  double CaptureIndex() const;
 };
 
 class MetricsAccumulator {

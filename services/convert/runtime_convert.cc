@@ -1,9 +1,11 @@
 #include "services/convert/runtime_convert.h"
 
+#include "services/convert/pursuit_convert.h"
 #include "services/convert/sensor_entries.h"
 #include "services/io/input_error.h"
 #include "services/io/json_message.h"
 #include "sim/mission.h"
+#include "sim/pursuit/pursuit_runtime_mission.h"
 
 namespace vigil::convert {
 
@@ -54,6 +56,18 @@ sim::MissionSpec ToMissionSpec(const pb::Scenario& sc, const std::string& source
     for (const auto& n : sim::MissionNames()) names += (names.empty() ? "" : ", ") + n;
     throw io::InputError(source, "runtime.mission",
                          "expected one of: " + names + ", got \"" + s.runtime.mission + "\"");
+  }
+  if (s.runtime.mission == "pursuit" && sc.has_pursuit()) {
+    const PursuitScenario ps = PursuitFromScenario(sc, source);
+    auto setup = std::make_shared<sim::PursuitSetup>();
+    setup->problem = ps.problem;
+    setup->config.planner = ps.planner;
+    setup->config.seed = sc.seed();
+    setup->config.planner_work_limit = ps.planner_work_limit;
+    setup->config.planner_seconds = ps.planner_time_limit;
+    setup->stationary_ids = ps.stationary_ids;
+    if (r.mission_time() == 0) s.runtime.mission_time = ps.problem.mission_time;
+    s.pursuit = std::move(setup);
   }
   if (auto e = s.Validate()) throw io::InputError(source, ToFileIndex(*e, sensors));
   if (auto e = mission->Validate(s)) throw io::InputError(source, ToFileIndex(*e, sensors));

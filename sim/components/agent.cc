@@ -93,6 +93,7 @@ void AgentComponent::Step(const StepContext& ctx, std::span<const Envelope> inbo
   if (coordinator_) {
     tracker_->Absorb(ctx.time, inbox);
     const Knowledge& k = tracker_->knowledge();
+    coordinator_->Observe(k);
     const auto mine = k.agents.find(me_.id);
     if (mine != k.agents.end() && mine->second.needs_command && s_.needs_command) {
       for (const auto& c : coordinator_->Decide(k, k.Waiting()))

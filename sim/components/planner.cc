@@ -10,6 +10,7 @@ void PlannerComponent::Step(const StepContext& ctx, std::span<const Envelope> in
   tracker_.Absorb(ctx.time, inbox);
   // A command sent in the previous step is not yet in the states we hold: skip those agents.
   // Their claim is the command's destination, which their states do not show yet.
+  coordinator_->Observe(tracker_.knowledge());
   Knowledge k = tracker_.knowledge();
   std::vector<std::uint32_t> deciding;
   for (const std::uint32_t id : k.Waiting()) {

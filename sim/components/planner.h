@@ -15,7 +15,7 @@ class PlannerComponent : public Component {
  public:
   PlannerComponent(const MissionSpec& spec, const Mission& mission);
   std::vector<Topic> Subscriptions() const override {
-    return {Topic::kAgentState, Topic::kSensorReport};
+    return {Topic::kAgentState, Topic::kSensorReport, Topic::kMissionEvent};
   }
   std::vector<Topic> Publications() const override { return {Topic::kAgentCommand}; }
   void Step(const StepContext& ctx, std::span<const Envelope> inbox, Outbox& out) override;

@@ -33,9 +33,10 @@ bool StartupFailed(const std::string& launch_err) {
 }
 
 test::CommandResult Launch(const test::ScratchDir& dir, int domain, const std::string& variant,
-                           const std::string& mission_time) {
+                           const std::string& mission_time,
+                           const std::string& scenario = kScenario) {
   const std::vector<std::string> args{"launch",
-                                      test::SourcePath(kScenario),
+                                      test::SourcePath(scenario),
                                       "--variant",
                                       variant,
                                       "--domain",
@@ -94,6 +95,33 @@ TEST_P(ProcessSetTest, FullSetVisitsEveryStationaryAgentAndRecordsWhatOneProcess
 INSTANTIATE_TEST_SUITE_P(Variants, ProcessSetTest,
                          ::testing::Values(std::make_pair(std::string("central"), 121),
                                            std::make_pair(std::string("decentralized"), 122)));
+
+// The pursuit mission (intruder in the world, detections in the sensors, Algorithm 3.7 in the
+// planner) flown by the same process set, with the same samples as in one process.
+TEST(PursuitOverDds, TheProcessSetFliesThePursuitMissionAsOneProcessWould) {
+  const std::string scenario = "sim/scenarios/pursuit-A2.json";
+  test::ScratchDir dir("dds-pursuit");
+  const auto r = Launch(dir, 128, "central", "10", scenario);
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("intruders:"), std::string::npos) << r.out;
+  const auto rec = io::ReadRecording(dir.File("run.vrec"));
+  ASSERT_TRUE(rec.has_end);
+  EXPECT_EQ(rec.end.reason(), "completed");
+  EXPECT_EQ(rec.header.mission(), "pursuit");
+  const auto spec = runsum::SpecOfRecording(rec, dir.File("run.vrec"));
+  const auto m = runsum::MetricsOfRecording(rec, spec);
+  EXPECT_GT(m.intruders, 0u);
+  std::set<std::string> sources;
+  for (const auto& x : rec.records) sources.insert(x.source());
+  EXPECT_EQ(sources.count("sensor/9"), 1u);
+  test::ScratchDir one("inproc-pursuit");
+  ASSERT_EQ(test::RunVigil({"run", test::SourcePath(scenario), "--in-process", "--quiet",
+                            "--mission-time", "10", "--out", one.path()})
+                .exit_code,
+            0);
+  const auto diff = test::RunVigil({"record", "diff", one.File("run.vrec"), dir.File("run.vrec")});
+  EXPECT_EQ(diff.exit_code, 0) << diff.out;
+}
 
 // Starts `vigil launch` in the background; returns its pid.
 int LaunchInBackground(const test::ScratchDir& dir, int domain) {

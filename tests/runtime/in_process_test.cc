@@ -9,20 +9,13 @@
 #include "sim/in_process_runner.h"
 #include "sim/process_plan.h"
 #include "sim/run_metrics.h"
+#include "tests/support/memory_sink.h"
 #include "tests/support/test_support.h"
 
 namespace vigil {
 namespace {
 
-class MemorySink : public sim::RecordSink {
- public:
-  void Write(const sim::Envelope& e) override { samples.push_back(e); }
-  void EndStep(std::uint64_t) override {}
-  void Finish(std::uint64_t s, const std::string& r) override { steps = s, reason = r; }
-  std::vector<sim::Envelope> samples;
-  std::uint64_t steps = 0;
-  std::string reason;
-};
+using test::MemorySink;
 
 sim::MissionSpec TeamSpec(sim::Variant v, double mission_time = 200) {
   auto spec = convert::LoadMissionSpec(test::SourcePath("sim/scenarios/visitation-team.json"));

@@ -53,6 +53,10 @@ void PrintSummary(std::ostream& os, const sim::MissionSpec& spec, const sim::Run
      << "  missed deadlines: " << m.missed_deadlines << "\n"
      << "  worst slack:      " << Fixed(m.worst_slack) << "\n"
      << "  fuel used:        " << Fixed(fuel) << "   refuels: " << refuels << "\n";
+  if (m.intruders > 0)
+    os << "  intruders:        " << m.intruders << "   captured: " << m.captured
+       << "   reached the base: " << m.lost << "   capture index: " << Fixed(m.CaptureIndex())
+       << "\n";
   if (t.wall_seconds > 0)
     os << "  wall time:        " << Fixed(t.wall_seconds)
        << " s   steps/s: " << Fixed(static_cast<double>(t.steps) / t.wall_seconds, 1) << "\n";
@@ -87,6 +91,10 @@ nlohmann::json SummaryJson(const sim::MissionSpec& spec, const sim::RunMetrics& 
   j["steps"] = m.steps;
   j["mission_time"] = m.mission_time;
   j["missed_deadlines"] = m.missed_deadlines;
+  j["intruders"] = m.intruders;
+  j["captured"] = m.captured;
+  j["reached_base"] = m.lost;
+  j["capture_index"] = m.CaptureIndex();
   j["worst_slack"] = m.worst_slack;
   j["fuel_used"] = fuel;
   j["refuels"] = refuels;

@@ -1,0 +1,74 @@
+#pragma once
+/// \file
+/// The pursuit mission of seed §3.3 (Algorithm 3.5) on the runtime's components, so the same
+/// process set (in one process or over DDS) flies it with no algorithm change:
+///  - ground truth (world): the intruders (core IntruderTruth), advanced every step to the time of
+///    the agent states the world consumed; an agent at a stationary agent's node hovers above it
+///    and captures an intruder that passes (the seed's loiter); every pass goes into
+///    `WorldState.truth` as (stationary id, time) pairs, and enter/pass/capture/loss become
+///    MissionEvents ("intruder enter" ..., value = intruder number, node 0 = the base);
+///  - sensor model: a stationary agent logs the passes at its own node; it answers a query with
+///    them (the runtime's SensorReport);
+///  - coordinator (vigil-planner): the central authority and planner of sim::PursuitCoordinator,
+///    fed only with the relayed answers and the capturing agent's report (the world's capture
+///    event, which names the agent).
+/// Differences from the event-driven loop of sim/pursuit/pursuit_mission.h (docs/pursuit.md,
+/// "On the runtime"): time advances in fixed steps, so arrivals, passes and captures are seen at
+/// step resolution; an agent waits above the stationary agent it reached until the answer to its
+/// query is relayed, and a loiter without a capture counts as an empty query at its end.
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "sim/mission.h"
+#include "sim/pursuit/pursuit_mission.h"
+
+namespace vigil::sim {
+
+/// What MissionSpec::pursuit holds: the core problem and the planner settings, and the
+/// scenario ids of the problem's nodes (index -> id; the base is node n, id 0).
+struct PursuitSetup {
+  pursuit::PursuitProblem problem;
+  PursuitMissionConfig config;
+  std::vector<std::uint32_t> stationary_ids;
+};
+
+/// Event texts of the pursuit mission (MissionEvent.text).
+inline constexpr const char* kIntruderCaptured = "intruder captured";
+
+class PursuitRuntimeMission : public Mission {
+ public:
+  std::string Name() const override { return "pursuit"; }
+  std::unique_ptr<Coordinator> MakeCoordinator(const MissionSpec& spec) const override;
+  std::unique_ptr<GroundTruth> MakeGroundTruth(const MissionSpec& spec) const override;
+  std::unique_ptr<SensorModel> MakeSensorModel(const MissionSpec& spec,
+                                               std::uint32_t stationary) const override;
+  /// Needs the scenario's `pursuit` section, the central variant, and the same stationary agents
+  /// as the problem.
+  Validation Validate(const MissionSpec& spec) const override;
+};
+
+/// The authority and planner on the runtime's knowledge (exposed for tests).
+class PursuitRuntimeCoordinator : public Coordinator {
+ public:
+  explicit PursuitRuntimeCoordinator(const MissionSpec& spec);
+  void Observe(const Knowledge& k) override;
+  std::vector<AgentCommand> Decide(const Knowledge& k,
+                                   const std::vector<std::uint32_t>& deciding) override;
+  int decisions() const { return coordinator_.decisions(); }
+
+ private:
+  int NodeOf(std::int32_t id) const;       ///< scenario node id -> problem node
+  std::int32_t IdOf(int node) const;       ///< problem node -> scenario node id
+  const MissionSpec& spec_;
+  const PursuitSetup& setup_;
+  PursuitCoordinator coordinator_;
+  std::vector<std::optional<double>> latest_;      ///< per node: latest detection relayed
+  std::vector<double> answered_;                   ///< per node: time of the last relayed query
+  std::map<std::uint32_t, double> loiter_until_;   ///< per agent id
+  std::map<std::uint32_t, int> loiter_node_;       ///< per agent id
+};
+
+}  // namespace vigil::sim

@@ -1,0 +1,131 @@
+// The pursuit mission on the runtime's components (sim/pursuit/pursuit_runtime_mission.h), in one
+// process: intruders enter, pass, are captured only under an agent and lost at the base; the
+// central authority learns only from relayed queries; the run is deterministic; bad set-ups are
+// refused naming the field.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <set>
+
+#include "services/convert/runtime_convert.h"
+#include "services/io/input_error.h"
+#include "services/io/json_message.h"
+#include "sim/in_process_runner.h"
+#include "sim/run_metrics.h"
+#include "tests/support/memory_sink.h"
+#include "tests/support/test_support.h"
+
+namespace vigil {
+namespace {
+
+using test::MemorySink;
+
+sim::MissionSpec Spec(const std::string& scenario) {
+  return convert::LoadMissionSpec(test::SourcePath("sim/scenarios/" + scenario + ".json"));
+}
+
+TEST(PursuitOnTheRuntime, IntrudersAreCapturedOnlyUnderAnAgentAndCountedLikeTheSeed) {
+  const auto spec = Spec("pursuit-B2");
+  EXPECT_EQ(spec.runtime.mission, "pursuit");
+  EXPECT_DOUBLE_EQ(spec.runtime.mission_time, 30.0);  // the pursuit section's t_mission
+  MemorySink sink;
+  EXPECT_EQ(sim::RunInProcess(spec, &sink, nullptr).end_reason, "completed");
+  std::map<std::uint32_t, sim::AgentState> last;  // latest state per agent
+  int enter = 0, captured = 0, lost = 0;
+  for (const auto& e : sink.samples) {
+    if (const auto* s = std::get_if<sim::AgentState>(&e.payload)) last[s->agent] = *s;
+    const auto* ev = std::get_if<sim::MissionEvent>(&e.payload);
+    if (ev == nullptr || ev->kind != sim::EventKind::kMission) continue;
+    if (ev->text == "intruder enter") ++enter;
+    if (ev->text == "intruder lost") {
+      ++lost;
+      EXPECT_EQ(ev->node, sim::kBaseNode);
+    }
+    if (ev->text == "intruder captured") {
+      ++captured;
+      // The capturing agent was above that stationary agent in the states the world consumed.
+      ASSERT_TRUE(last.count(ev->agent)) << "capture by unknown agent " << ev->agent;
+      EXPECT_EQ(last[ev->agent].at, ev->node) << "at t = " << ev->time;
+    }
+  }
+  EXPECT_GT(enter, 2);
+  EXPECT_GT(captured, 0);
+  EXPECT_LE(captured + lost, enter);
+  sim::MetricsAccumulator acc(spec);
+  for (const auto& e : sink.samples) acc.Add(e);
+  const auto m = acc.Result();
+  EXPECT_EQ(m.intruders, static_cast<std::uint32_t>(enter));
+  EXPECT_EQ(m.captured, static_cast<std::uint32_t>(captured));
+  EXPECT_DOUBLE_EQ(m.CaptureIndex(), static_cast<double>(captured - lost) / enter);
+}
+
+TEST(PursuitOnTheRuntime, TheSameSeedGivesTheSameRunAndAnotherSeedAnother) {
+  auto spec = Spec("pursuit-A2");
+  spec.runtime.mission_time = 10;
+  MemorySink a, b, c;
+  sim::RunInProcess(spec, &a, nullptr);
+  sim::RunInProcess(spec, &b, nullptr);
+  // Equal up to the wall-clock fields (command send time and latency), which are not simulated.
+  auto simulated = [](sim::Payload p) {
+    if (auto* s = std::get_if<sim::AgentState>(&p)) s->command_latency_ns = 0;
+    if (auto* c = std::get_if<sim::AgentCommand>(&p)) c->sent_wall_ns = 0;
+    return p;
+  };
+  ASSERT_EQ(a.samples.size(), b.samples.size());
+  for (std::size_t i = 0; i < a.samples.size(); ++i)
+    ASSERT_EQ(simulated(a.samples[i].payload), simulated(b.samples[i].payload)) << "sample " << i;
+  spec.seed = 2;
+  sim::RunInProcess(spec, &c, nullptr);
+  std::vector<double> first_a, first_c;  // pass times of the intruders
+  for (const auto* s : {&a, &c})
+    for (const auto& e : s->samples)
+      if (const auto* ev = std::get_if<sim::MissionEvent>(&e.payload);
+          ev && ev->text == "intruder pass")
+        (s == &a ? first_a : first_c).push_back(ev->time);
+  EXPECT_NE(first_a, first_c);
+}
+
+TEST(PursuitOnTheRuntime, NoTwoAgentsHeadForOrHoverAboveTheSameStationaryAgent) {
+  const auto spec = Spec("pursuit-B2");
+  MemorySink sink;
+  sim::RunInProcess(spec, &sink, nullptr);
+  std::map<std::uint64_t, std::map<std::uint32_t, std::int32_t>> claims;  // step -> agent -> node
+  for (const auto& e : sink.samples)
+    if (const auto* s = std::get_if<sim::AgentState>(&e.payload)) {
+      const std::int32_t node = s->destination != sim::kNoNode ? s->destination : s->at;
+      if (node > 0) claims[e.step][s->agent] = node;
+    }
+  for (const auto& [step, byagent] : claims) {
+    std::set<std::int32_t> nodes;
+    for (const auto& [agent, node] : byagent)
+      EXPECT_TRUE(nodes.insert(node).second) << "step " << step << ": node " << node << " twice";
+  }
+}
+
+std::string ErrorOf(const std::string& scenario, const std::function<void(pb::Scenario&)>& edit) {
+  pb::Scenario sc;
+  io::LoadJsonMessage(test::SourcePath("sim/scenarios/" + scenario + ".json"), &sc);
+  edit(sc);
+  try {
+    convert::ToMissionSpec(sc, "s.json");
+  } catch (const io::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(PursuitOnTheRuntime, BadSetUpsAreRefusedNamingTheField) {
+  EXPECT_NE(ErrorOf("pursuit-A2",
+                    [](pb::Scenario& s) { s.mutable_runtime()->set_variant("decentralized"); })
+                .find("runtime.variant"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("pursuit-A2", [](pb::Scenario& s) { s.clear_pursuit(); }).find("pursuit"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("pursuit-A2", [](pb::Scenario& s) { s.mutable_mobile(0)->set_start_stationary(3); })
+                .find("mobile"),
+            std::string::npos);
+  EXPECT_EQ(ErrorOf("pursuit-A2", [](pb::Scenario&) {}), "");
+}
+
+}  // namespace
+}  // namespace vigil
