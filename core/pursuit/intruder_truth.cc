@@ -37,7 +37,10 @@ void IntruderTruth::Enter(double time, const std::vector<int>& loitered,
   speed_ = model_.speed().Sample(rng_);
   events->push_back({IntruderEvent::Kind::kEnter, entered_, node_, time, speed_});
   ++entered_;
-  Pass(node_, time, loitered, events);
+  // Appearing at a node is a detection there but not a capture: only an intruder that drives
+  // into a node under a loitering agent is captured (otherwise an agent parked above a likely
+  // entry node captured a chain of new intruders at one instant).
+  Pass(node_, time, {}, events);
 }
 
 void IntruderTruth::Pass(int node, double time, const std::vector<int>& loitered,

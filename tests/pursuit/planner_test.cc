@@ -5,6 +5,7 @@
 #include <functional>
 
 #include "core/pursuit/central_authority.h"
+#include "core/pursuit/intruder_truth.h"
 #include "core/pursuit/local_search.h"
 #include "core/pursuit/mobile_agents_action.h"
 #include "tests/pursuit/pursuit_fixtures.h"
@@ -161,6 +162,35 @@ TEST(LocalSearch, SameSeedSameAnswer) {
   const PlanResult b = LocalSearch().Plan(p, req, {});
   EXPECT_EQ(a.action, b.action);
   EXPECT_DOUBLE_EQ(a.cost, b.cost);
+}
+
+TEST(IntruderTruth, AnIntruderAppearingUnderAnAgentIsDetectedNotCapturedButOneDrivingInIs) {
+  // Line base(3) - 0 - 1 - 2; every intruder enters at node 1 (the only entry), an agent loiters
+  // there the whole time. Entering is a detection at 1 and no capture; the intruder drives on,
+  // and is captured when it drives back into 1 (or lost at the base through 0).
+  const PursuitProblem p = testing::SmallProblem(testing::LineRoads(), 1);
+  IntruderModel model = p.intruder;
+  model.SetInitial({0.0, 1.0, 0.0, 0.0});
+  model.Normalize();
+  IntruderTruth truth(p.roads, model, 7);
+  const std::vector<int> loitered{1};
+  const auto first = truth.AdvanceTo(0.0, loitered);
+  ASSERT_GE(first.size(), 2u);
+  EXPECT_EQ(first[0].kind, IntruderEvent::Kind::kEnter);
+  EXPECT_EQ(first[1].kind, IntruderEvent::Kind::kPass);
+  EXPECT_EQ(first[1].node, 1);
+  EXPECT_EQ(truth.captured(), 0);
+  EXPECT_EQ(truth.LatestDetection(1), 0.0);
+  // Long enough for several intruders: every capture is at node 1, never at an entry instant.
+  const auto later = truth.AdvanceTo(200.0, loitered);
+  EXPECT_GT(truth.captured(), 0);
+  for (std::size_t i = 0; i < later.size(); ++i) {
+    if (later[i].kind != IntruderEvent::Kind::kCaptured) continue;
+    EXPECT_EQ(later[i].node, 1);
+    ASSERT_GE(i, 2u);
+    EXPECT_NE(later[i - 2].kind, IntruderEvent::Kind::kEnter) << "captured on entry at "
+                                                              << later[i].time;
+  }
 }
 
 TEST(CentralAuthority, LatestDetectionEmptyQueriesAndStaleness) {
