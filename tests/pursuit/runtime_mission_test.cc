@@ -11,6 +11,7 @@
 #include "services/io/input_error.h"
 #include "services/io/json_message.h"
 #include "sim/in_process_runner.h"
+#include "sim/pursuit/pursuit_runtime_mission.h"
 #include "sim/run_metrics.h"
 #include "tests/support/memory_sink.h"
 #include "tests/support/test_support.h"
@@ -99,6 +100,33 @@ TEST(PursuitOnTheRuntime, NoTwoAgentsHeadForOrHoverAboveTheSameStationaryAgent) 
     std::set<std::int32_t> nodes;
     for (const auto& [agent, node] : byagent)
       EXPECT_TRUE(nodes.insert(node).second) << "step " << step << ": node " << node << " twice";
+  }
+}
+
+TEST(PursuitOnTheRuntime, AnAgentIsCommandedOnlyOnceTheAnswerToItsQueryIsRelayed) {
+  const auto spec = Spec("pursuit-A2");
+  sim::PursuitRuntimeCoordinator c(spec);
+  sim::Knowledge k;
+  k.spec = &spec;
+  k.time = 2.0;
+  k.last_visit.assign(spec.stationary.size(), 0.0);
+  // Agent 1 reached stationary agent 4 at t = 1.95; agent 2 is in flight to 7.
+  const auto at4 = spec.NodePosition(4), to7 = spec.NodePosition(7);
+  k.agents[1] = sim::AgentState{1, at4.x(), at4.y(), 0.0, 4, sim::kNoNode, 1.95, true};
+  k.agents[2] = sim::AgentState{2, to7.x() - 30, to7.y(), 0.0, sim::kNoNode, 7, 0.0, false};
+  c.Observe(k);
+  EXPECT_TRUE(c.Decide(k, {1}).empty()) << "decided before the sensor's answer was relayed";
+  EXPECT_EQ(c.decisions(), 0);
+  // The answer arrives (no detection): now it is commanded, not to 7 (agent 2's claim).
+  k.time = 2.1;
+  k.reports.push_back(sim::SensorReport{4, 1, 1.95, 1, {}});
+  c.Observe(k);
+  const auto cmds = c.Decide(k, {1});
+  EXPECT_EQ(c.decisions(), 1);
+  for (const auto& cmd : cmds) {
+    EXPECT_EQ(cmd.agent, 1u);
+    EXPECT_NE(cmd.destination, 7);
+    EXPECT_NE(cmd.destination, sim::kNoNode);
   }
 }
 
