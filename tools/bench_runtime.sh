@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Benchmark of the runtime: steps per second over DDS (vigil launch, lock-step) against in-process
 # (vigil run) for the same scenario, and the planner-to-agent command latency (median, p99) in
-# free-running mode. Prints a table. Noisy on a shared machine: run it on an idle one.
+# free-running mode. Prints a table. The DDS rate is that of the lock-step loop (Clock 0 to the
+# final Clock in the recording), without process start-up and teardown. Noisy on a shared machine.
 #   usage: tools/bench_runtime.sh [SCENARIO] [MISSION_TIME] [RATE_HZ] [DOMAIN]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -21,7 +22,7 @@ done
 "$VIGIL" report "$OUT/free/run.vrec" --out "$OUT/free-report" --json "$OUT/free.json" >/dev/null
 printf "%-14s %12s %12s %8s %10s\n" variant "in-process" "DDS" ratio "equal rec"
 for v in central decentralized; do
-  a=$(field "$OUT/run-$v.json" "d['steps_per_second']"); b=$(field "$OUT/launch-$v.json" "d['steps_per_second']")
+  a=$(field "$OUT/run-$v.json" "d['steps_per_second']"); b=$(field "$OUT/launch-$v.json" "d['stepping_steps_per_second']")
   eq=$("$VIGIL" record diff "$OUT/run-$v/run.vrec" "$OUT/launch-$v/run.vrec" >/dev/null && echo yes || echo no)
   printf "%-14s %10.0f/s %10.1f/s %7.0fx %10s\n" $v "$a" "$b" "$(python3 -c "print($a/$b)")" "$eq"
 done

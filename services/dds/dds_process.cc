@@ -295,11 +295,13 @@ int RunWorld(const ProcessOptions& o) {
       });
     }
   }
+  const double loop_wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   // Final: wait for the members still alive to consume the last step (the logger closes the file).
   std::vector<std::string> alive;
   for (const auto& m : members)
     if (std::find(lost.begin(), lost.end(), m) == lost.end()) alive.push_back(m);
-  tr->Wait(
+  const bool all_final = tr->Wait(
       [&](Received& rx) {
         std::size_t n = 0;
         for (const auto& e : rx.by_step[k])
@@ -307,11 +309,15 @@ int RunWorld(const ProcessOptions& o) {
         return n >= alive.size();
       },
       10.0);
-  tr->Flush(2.0);
+  // A member's final StepDone means it consumed the final Clock and everything before it, so
+  // nothing of ours is still in flight. Waiting for acknowledgements then only waits for readers
+  // of members that already left (until their lease expires): about 3 s per run for nothing.
+  if (!all_final) tr->Flush(2.0);
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::cerr << "vigil-world: " << reason << " after " << k << " steps in " << wall << " s ("
-            << static_cast<double>(k) / std::max(wall, 1e-9) << " steps/s)\n";
+  std::cerr << "vigil-world: " << reason << " after " << k << " steps in " << loop_wall << " s ("
+            << static_cast<double>(k) / std::max(loop_wall, 1e-9) << " steps/s), then "
+            << wall - loop_wall << " s for the last StepDones and acknowledgements\n";
   if (reason == "completed") return 0;
   if (reason == "interrupted") return 130;
   return Fail(self,
@@ -455,7 +461,10 @@ int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const Proce
     const auto out = host.Step(ctx, inbox);
     PublishAll(*tr, host, out);
     if (clock.final) {
-      tr->Flush(5.0);
+      // Give the final StepDone time to be acknowledged by the world. Readers of processes that
+      // already left (the logger closes the file at the final Clock) never acknowledge: a longer
+      // wait only runs into their lease, about 3 s per process set.
+      tr->Flush(1.0);
       return 0;
     }
   }

@@ -320,11 +320,18 @@ int DdsTransport::MatchedWriters(sim::Topic t) const {
 }
 
 void DdsTransport::Flush(double seconds) {
-  const auto ns = static_cast<std::int64_t>(seconds * 1e9);
-  const eprosima::fastrtps::Duration_t d(static_cast<std::int32_t>(ns / 1000000000),
-                                         static_cast<std::uint32_t>(ns % 1000000000));
-  for (auto& [t, w] : impl_->writers) w->wait_for_acknowledgments(d);
-  if (impl_->config_writer) impl_->config_writer->wait_for_acknowledgments(d);
+  // One deadline for all writers (not `seconds` each).
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  auto wait = [&](fdds::DataWriter* w) {
+    const double left =
+        std::chrono::duration<double>(until - std::chrono::steady_clock::now()).count();
+    if (left <= 0.0) return;
+    const auto ns = static_cast<std::int64_t>(left * 1e9);
+    w->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(
+        static_cast<std::int32_t>(ns / 1000000000), static_cast<std::uint32_t>(ns % 1000000000)));
+  };
+  for (auto& [t, w] : impl_->writers) wait(w);
+  if (impl_->config_writer) wait(impl_->config_writer);
 }
 
 bool DdsTransport::Wait(const std::function<bool(Received&)>& ready, double seconds,

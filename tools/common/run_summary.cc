@@ -41,6 +41,17 @@ std::string EndText(const io::Recording& rec) {
 }
 }  // namespace
 
+double SteppingSeconds(const io::Recording& rec) {
+  std::int64_t first = 0, last = 0;
+  int clocks = 0;
+  for (const auto& r : rec.records) {
+    if (!r.has_clock()) continue;
+    if (clocks++ == 0) first = r.wall_ns();
+    last = r.wall_ns();
+  }
+  return clocks < 2 ? 0.0 : static_cast<double>(last - first) * 1e-9;
+}
+
 void PrintSummary(std::ostream& os, const sim::MissionSpec& spec, const sim::RunMetrics& m,
                   const io::Recording& rec, const Timing& t) {
   double fuel = 0.0;
@@ -60,6 +71,10 @@ void PrintSummary(std::ostream& os, const sim::MissionSpec& spec, const sim::Run
   if (t.wall_seconds > 0)
     os << "  wall time:        " << Fixed(t.wall_seconds)
        << " s   steps/s: " << Fixed(static_cast<double>(t.steps) / t.wall_seconds, 1) << "\n";
+  if (t.stepping_seconds > 0)
+    os << "  lock-step loop:   " << Fixed(t.stepping_seconds) << " s   steps/s: "
+       << Fixed(static_cast<double>(t.steps) / t.stepping_seconds, 1)
+       << "   (Clock 0 to the final Clock; the wall time adds start-up and teardown)\n";
   os << "  stationary  visits  idle_mean  idle_max  worst_slack  missed\n";
   for (const auto& s : m.stationary) {
     char line[160];
@@ -101,6 +116,9 @@ nlohmann::json SummaryJson(const sim::MissionSpec& spec, const sim::RunMetrics& 
   j["all_visited"] = m.AllVisited();
   j["wall_seconds"] = t.wall_seconds;
   j["steps_per_second"] = t.wall_seconds > 0 ? static_cast<double>(t.steps) / t.wall_seconds : 0.0;
+  j["stepping_seconds"] = t.stepping_seconds;
+  j["stepping_steps_per_second"] =
+      t.stepping_seconds > 0 ? static_cast<double>(t.steps) / t.stepping_seconds : 0.0;
   for (const auto& s : m.stationary)
     j["stationary"].push_back({{"id", s.id},
                                {"visits", s.visits},

@@ -21,9 +21,14 @@ sim::MissionSpec SpecOfRecording(const io::Recording& rec, const std::string& pa
 sim::RunMetrics MetricsOfRecording(const io::Recording& rec, const sim::MissionSpec& spec);
 
 struct Timing {
-  double wall_seconds = 0.0;
+  double wall_seconds = 0.0;      ///< the whole command (a process set: start-up and teardown too)
   std::uint64_t steps = 0;
+  double stepping_seconds = 0.0;  ///< wall clock from Clock{0} to the final Clock (0 = unknown)
 };
+
+/// Wall-clock seconds between the first and the last Clock of a recording (the lock-step loop
+/// alone, without process start-up, discovery and teardown); 0 with fewer than two Clocks.
+double SteppingSeconds(const io::Recording& rec);
 
 /// Human-readable summary (missed deadlines, worst slack, idleness per stationary agent, fuel...).
 void PrintSummary(std::ostream& os, const sim::MissionSpec& spec, const sim::RunMetrics& m,

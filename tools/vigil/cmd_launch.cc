@@ -260,7 +260,7 @@ int Launch(const std::vector<std::string>& args) {
       header = rec.header;
       const auto rspec = runsum::SpecOfRecording(rec, vrec);
       const auto metrics = runsum::MetricsOfRecording(rec, rspec);
-      const runsum::Timing timing{wall, metrics.steps};
+      const runsum::Timing timing{wall, metrics.steps, runsum::SteppingSeconds(rec)};
       runsum::PrintSummary(std::cout, rspec, metrics, rec, timing);
       summary = runsum::SummaryJson(rspec, metrics, rec, timing);
       summary["success"] = code == 0 && rec.has_end && rec.end.reason() == "completed" &&
