@@ -216,4 +216,13 @@ pb::Scenario ToScenario(const PlacementInput& in, const std::vector<int>& assign
   return s;
 }
 
+pb::Scenario MergeIntoTemplate(const pb::Scenario& placed, const pb::Scenario& tmpl) {
+  pb::Scenario out = tmpl;
+  out.set_name(placed.name());
+  out.set_description(placed.description() + " (mission from a template: " + tmpl.name() + ")");
+  *out.mutable_stationary() = placed.stationary();
+  *out.mutable_roads() = placed.roads();
+  return out;
+}
+
 }  // namespace vigil::convert

@@ -45,4 +45,9 @@ std::string LocationLabel(const PlacementInput& in, const placement::Location& l
 pb::Scenario ToScenario(const PlacementInput& in, const std::vector<int>& assignment,
                         const std::vector<double>& recurrence_times);
 
+/// `placed` (from ToScenario) inside `tmpl`: the template's seed, mobile agents, depots and
+/// capability sections (runtime, visitation, fuel, pursuit) with the placement's stationary agents
+/// and roads, so that the result is a whole mission (`vigil place --template`).
+pb::Scenario MergeIntoTemplate(const pb::Scenario& placed, const pb::Scenario& tmpl);
+
 }  // namespace vigil::convert

@@ -45,6 +45,40 @@ TEST(PlaceCli, Figure42AllSchemes) {
   EXPECT_NE(r.out.find("deadline"), std::string::npos);
 }
 
+TEST(PlaceCli, WritesAMissionFromATemplateThatTheRuntimeFlies) {
+  test::ScratchDir dir("place-template");
+  const auto r = RunVigil({"place", test::SourcePath("sim/scenarios/placement-fig4-3.json"),
+                           "--objective", "penalty", "--write-scenario", dir.File("s.json"),
+                           "--template", test::SourcePath("sim/scenarios/visitation-team.json")});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  pb::Scenario s, tmpl;
+  io::LoadJsonMessage(dir.File("s.json"), &s);
+  io::LoadJsonMessage(test::SourcePath("sim/scenarios/visitation-team.json"), &tmpl);
+  EXPECT_EQ(s.mobile_size(), tmpl.mobile_size());  // the template's team and base
+  EXPECT_EQ(s.depots_size(), tmpl.depots_size());
+  EXPECT_EQ(s.runtime().mission(), tmpl.runtime().mission());
+  int sensors = 0;
+  for (const auto& st : s.stationary()) sensors += !st.junction();
+  EXPECT_EQ(sensors, 3);  // the placement's three sensors, not the template's six
+  // The runtime flies it and visits the placed sensors only (junctions are not visited).
+  const auto run = RunVigil({"run", dir.File("s.json"), "--in-process", "--quiet",
+                             "--mission-time", "50", "--out", dir.File("run"),
+                             "--json", dir.File("run.json")});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto j = nlohmann::json::parse(test::ReadTextFile(dir.File("run.json")));
+  EXPECT_EQ(j["stationary"].size(), 3u);
+  EXPECT_EQ(j["missed_deadlines"], 0);
+  // A template the placement does not fit (pursuit transitions over the template's roads) is
+  // refused naming both files, and nothing is written.
+  const auto bad = RunVigil({"place", test::SourcePath("sim/scenarios/placement-fig4-3.json"),
+                             "--objective", "penalty", "--write-scenario", dir.File("p.json"),
+                             "--template", test::SourcePath("sim/scenarios/pursuit-A2.json")});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("pursuit-A2.json"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("pursuit.transitions"), std::string::npos) << bad.err;
+  EXPECT_FALSE(std::ifstream(dir.File("p.json")).good());
+}
+
 TEST(PlaceCli, WritesAScenarioWithDeadlines) {
   test::ScratchDir dir("place");
   const auto r =

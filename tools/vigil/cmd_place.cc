@@ -9,6 +9,8 @@
 
 #include "core/placement/solver.h"
 #include "services/convert/placement_convert.h"
+#include "services/convert/runtime_convert.h"
+#include "services/io/input_error.h"
 #include "services/io/json_message.h"
 #include "tools/common/cli.h"
 #include "tools/common/output.h"
@@ -199,7 +201,7 @@ int RunPlace(const std::vector<std::string>& args) {
       "place stationary agents on a graph and set their revisit deadlines (seed Ch. 4); "
       "`vigil place study --help` for the Monte Carlo of §4.6");
   std::string graph_path, objective = "fisher", estimator = "mle", solver = "exhaustive";
-  std::string plot_path, scenario_path, json_path;
+  std::string plot_path, scenario_path, json_path, template_path;
   std::vector<double> agents;
   int k = 2;
   double time_limit = 0.0;
@@ -219,8 +221,14 @@ int RunPlace(const std::vector<std::string>& args) {
   p.Option("plot", "draw the graph with the placement (.png or .svg)", &plot_path);
   p.Option("write-scenario", "write a vigil scenario with the agents and deadlines",
            &scenario_path);
+  p.Option("template",
+           "--write-scenario: a scenario whose mobile agents, base and mission sections the "
+           "written file keeps (e.g. sim/scenarios/visitation-team.json), so vigil launch runs it",
+           &template_path);
   p.Option("json", "write the result as JSON", &json_path);
   p.Parse(args);
+  if (!template_path.empty() && scenario_path.empty())
+    throw cli::UsageError("--template needs --write-scenario");
   if (k < 1) throw cli::UsageError("--k must be >= 1");
   if (time_limit < 0) throw cli::UsageError("--time-limit must be >= 0");
   if (!scenario_path.empty() && objective == "all") {
@@ -272,8 +280,21 @@ int RunPlace(const std::vector<std::string>& args) {
     std::printf("\nplot: %s\n", plot_path.c_str());
   }
   if (!scenario_path.empty()) {
-    const pb::Scenario scenario =
-        convert::ToScenario(in, schemes.front().result.assignment, recurrence);
+    pb::Scenario scenario = convert::ToScenario(in, schemes.front().result.assignment, recurrence);
+    if (!template_path.empty()) {
+      pb::Scenario tmpl;
+      io::LoadJsonMessage(template_path, &tmpl);
+      scenario = convert::MergeIntoTemplate(scenario, tmpl);
+      // Refuse, before anything is written, a mission the runtime would refuse.
+      try {
+        (void)convert::ToMissionSpec(scenario, scenario_path);
+      } catch (const io::InputError& e) {
+        throw io::InputError(template_path, "",
+                             std::string("the placement in this template is not a mission vigil "
+                                         "launch accepts: ") +
+                                 e.what());
+      }
+    }
     io::WriteFileAtomic(scenario_path, io::ToJson(scenario));
     std::printf("scenario: %s (agents on edges sit at the edge's midpoint)\n",
                 scenario_path.c_str());
