@@ -4,9 +4,10 @@
 /// drawn from the Markov model's initial distribution, draws one speed V (3.42) and walks the
 /// road network by the Markov model at that speed. Every node it passes is a detection by that
 /// node's stationary agent; it is captured when a mobile agent is loitering above a node it drives
-/// into (not the node it appears at), and lost when it reaches the base. A new intruder enters the moment the previous one
-/// is captured or lost. Intruder k draws from its own stream MakeRng(seed, k), so its entry,
-/// speed and walk do not depend on what the planner did (common random numbers across planners).
+/// into (not the node it appears at), and lost when it reaches the base. A new intruder enters the
+/// moment the previous one is captured or lost. Intruder k draws from its own stream MakeRng(seed,
+/// k), so its entry, speed and walk do not depend on what the planner did (common random numbers
+/// across planners).
 
 #include <cstdint>
 #include <vector>

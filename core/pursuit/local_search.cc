@@ -171,7 +171,8 @@ PlanResult LocalSearch::Plan(const PursuitProblem& problem, const PlanRequest& r
          !stopped && (problem.local_search_iter == 0 || iter < problem.local_search_iter); ++iter) {
       Routes next_routes = routes;
       Evaluation kappa2 = neighbourhood(routes, kappa, &next_routes);
-      if (!Better(problem, request.state, kappa2, kappa)) break;  // converged: the best neighbour is kappa itself
+      if (!Better(problem, request.state, kappa2, kappa))
+        break;  // converged: the best neighbour is kappa itself
       kappa = std::move(kappa2);
       routes = std::move(next_routes);
       if (Better(problem, request.state, kappa, best)) best = kappa;

@@ -33,9 +33,9 @@ InterceptionModel BuildInterception(const PursuitProblem& problem, const PlanReq
 double FirstActionSlack(const PursuitProblem& problem, const TeamState& root,
                         const TeamAction& first) {
   const int base = problem.roads.base();
-  const double base_slack =
-      problem.deadlines.empty() ? 0.0
-                                : *std::max_element(problem.deadlines.begin(), problem.deadlines.end());
+  const double base_slack = problem.deadlines.empty() ? 0.0
+                                                      : *std::max_element(problem.deadlines.begin(),
+                                                                          problem.deadlines.end());
   double sum = 0.0;
   for (std::size_t j = 0; j < first.size(); ++j) {
     const int dest = first[j];

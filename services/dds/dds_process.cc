@@ -413,7 +413,8 @@ int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const Proce
       // Our writer matching the world's reader does not mean the world's reader has matched us
       // yet; a volatile reader drops what came before its own match. So the ready announcement
       // is repeated until the world answers with Clock{0} (the world counts each member once).
-      const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(clock_timeout);
+      const auto until =
+          std::chrono::steady_clock::now() + std::chrono::duration<double>(clock_timeout);
       while (!got && !g_stop && std::chrono::steady_clock::now() < until) {
         got = tr->Wait(has_clock, kReadyRepeat, &g_stop);
         if (!got) {

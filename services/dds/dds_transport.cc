@@ -108,8 +108,7 @@ class SampleListener : public fdds::DataReaderListener {
 class MatchCountListener : public fdds::DataWriterListener {
  public:
   MatchCountListener(DdsTransport::Impl* impl, sim::Topic topic) : impl_(impl), topic_(topic) {}
-  void on_publication_matched(fdds::DataWriter*,
-                              const fdds::PublicationMatchedStatus& s) override {
+  void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& s) override {
     impl_->matched_readers[static_cast<int>(topic_)].store(s.current_count);
     impl_->cv.notify_all();
   }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <stdexcept>
 #include <string>
 
 namespace vigil::sim {
@@ -145,12 +146,13 @@ std::vector<AgentCommand> PursuitRuntimeCoordinator::Decide(
         a.loitering = true;
       } else if (s.destination != kNoNode) {
         a.node = NodeOf(s.destination);
-        a.arrival = k.time + (spec_.NodePosition(s.destination) - Point2(s.x, s.y)).norm() / m.speed;
+        a.arrival =
+            k.time + (spec_.NodePosition(s.destination) - Point2(s.x, s.y)).norm() / m.speed;
       } else if (s.at != kNoNode) {
         a.node = NodeOf(s.at);
         // Decide only once the answer of the query made on arrival is relayed.
-        const bool answered =
-            s.at == kBaseNode || answered_[static_cast<std::size_t>(a.node)] >= s.arrival_time - kEps;
+        const bool answered = s.at == kBaseNode ||
+                              answered_[static_cast<std::size_t>(a.node)] >= s.arrival_time - kEps;
         if (!answered) a.arrival = k.time + spec_.runtime.step;
       } else {
         a.arrival = std::numeric_limits<double>::infinity();  // out of fuel in flight

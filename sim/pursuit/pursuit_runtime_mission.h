@@ -60,15 +60,15 @@ class PursuitRuntimeCoordinator : public Coordinator {
   int decisions() const { return coordinator_.decisions(); }
 
  private:
-  int NodeOf(std::int32_t id) const;       ///< scenario node id -> problem node
-  std::int32_t IdOf(int node) const;       ///< problem node -> scenario node id
+  int NodeOf(std::int32_t id) const;  ///< scenario node id -> problem node
+  std::int32_t IdOf(int node) const;  ///< problem node -> scenario node id
   const MissionSpec& spec_;
   const PursuitSetup& setup_;
   PursuitCoordinator coordinator_;
-  std::vector<std::optional<double>> latest_;      ///< per node: latest detection relayed
-  std::vector<double> answered_;                   ///< per node: time of the last relayed query
-  std::map<std::uint32_t, double> loiter_until_;   ///< per agent id
-  std::map<std::uint32_t, int> loiter_node_;       ///< per agent id
+  std::vector<std::optional<double>> latest_;     ///< per node: latest detection relayed
+  std::vector<double> answered_;                  ///< per node: time of the last relayed query
+  std::map<std::uint32_t, double> loiter_until_;  ///< per agent id
+  std::map<std::uint32_t, int> loiter_node_;      ///< per agent id
 };
 
 }  // namespace vigil::sim

@@ -61,9 +61,8 @@ TEST(PlaceCli, WritesAMissionFromATemplateThatTheRuntimeFlies) {
   for (const auto& st : s.stationary()) sensors += !st.junction();
   EXPECT_EQ(sensors, 3);  // the placement's three sensors, not the template's six
   // The runtime flies it and visits the placed sensors only (junctions are not visited).
-  const auto run = RunVigil({"run", dir.File("s.json"), "--in-process", "--quiet",
-                             "--mission-time", "50", "--out", dir.File("run"),
-                             "--json", dir.File("run.json")});
+  const auto run = RunVigil({"run", dir.File("s.json"), "--in-process", "--quiet", "--mission-time",
+                             "50", "--out", dir.File("run"), "--json", dir.File("run.json")});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto j = nlohmann::json::parse(test::ReadTextFile(dir.File("run.json")));
   EXPECT_EQ(j["stationary"].size(), 3u);

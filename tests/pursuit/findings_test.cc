@@ -72,8 +72,8 @@ TEST(PursuitFindings, CaptureIndexRisesWithDepthAndFasterAgentsCaptureMore) {
     EXPECT_LT(Mean(t->at(0.3)), Mean(t->at(0.9))) << name;
     EXPECT_LT(Mean(t->at(0.9)), Mean(t->at(1.5))) << name;
     const Diff rise = Paired(t->at(0.3), t->at(1.5));
-    EXPECT_GT(rise.mean, rise.half_width) << name << ": depth 0.3 -> 1.5 rises by " << rise.mean
-                                          << " +/- " << rise.half_width;
+    EXPECT_GT(rise.mean, rise.half_width)
+        << name << ": depth 0.3 -> 1.5 rises by " << rise.mean << " +/- " << rise.half_width;
   }
   for (double d : depths) EXPECT_GT(Mean(a3.at(d)), Mean(a2.at(d))) << "depth " << d;
 

@@ -188,8 +188,8 @@ TEST(IntruderTruth, AnIntruderAppearingUnderAnAgentIsDetectedNotCapturedButOneDr
     if (later[i].kind != IntruderEvent::Kind::kCaptured) continue;
     EXPECT_EQ(later[i].node, 1);
     ASSERT_GE(i, 2u);
-    EXPECT_NE(later[i - 2].kind, IntruderEvent::Kind::kEnter) << "captured on entry at "
-                                                              << later[i].time;
+    EXPECT_NE(later[i - 2].kind, IntruderEvent::Kind::kEnter)
+        << "captured on entry at " << later[i].time;
   }
 }
 

@@ -149,9 +149,10 @@ TEST(PursuitOnTheRuntime, BadSetUpsAreRefusedNamingTheField) {
             std::string::npos);
   EXPECT_NE(ErrorOf("pursuit-A2", [](pb::Scenario& s) { s.clear_pursuit(); }).find("pursuit"),
             std::string::npos);
-  EXPECT_NE(ErrorOf("pursuit-A2", [](pb::Scenario& s) { s.mutable_mobile(0)->set_start_stationary(3); })
-                .find("mobile"),
-            std::string::npos);
+  EXPECT_NE(
+      ErrorOf("pursuit-A2", [](pb::Scenario& s) { s.mutable_mobile(0)->set_start_stationary(3); })
+          .find("mobile"),
+      std::string::npos);
   EXPECT_EQ(ErrorOf("pursuit-A2", [](pb::Scenario&) {}), "");
 }
 

@@ -72,8 +72,8 @@ void PrintSummary(std::ostream& os, const sim::MissionSpec& spec, const sim::Run
     os << "  wall time:        " << Fixed(t.wall_seconds)
        << " s   steps/s: " << Fixed(static_cast<double>(t.steps) / t.wall_seconds, 1) << "\n";
   if (t.stepping_seconds > 0)
-    os << "  lock-step loop:   " << Fixed(t.stepping_seconds) << " s   steps/s: "
-       << Fixed(static_cast<double>(t.steps) / t.stepping_seconds, 1)
+    os << "  lock-step loop:   " << Fixed(t.stepping_seconds)
+       << " s   steps/s: " << Fixed(static_cast<double>(t.steps) / t.stepping_seconds, 1)
        << "   (Clock 0 to the final Clock; the wall time adds start-up and teardown)\n";
   os << "  stationary  visits  idle_mean  idle_max  worst_slack  missed\n";
   for (const auto& s : m.stationary) {

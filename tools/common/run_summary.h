@@ -21,7 +21,7 @@ sim::MissionSpec SpecOfRecording(const io::Recording& rec, const std::string& pa
 sim::RunMetrics MetricsOfRecording(const io::Recording& rec, const sim::MissionSpec& spec);
 
 struct Timing {
-  double wall_seconds = 0.0;      ///< the whole command (a process set: start-up and teardown too)
+  double wall_seconds = 0.0;  ///< the whole command (a process set: start-up and teardown too)
   std::uint64_t steps = 0;
   double stepping_seconds = 0.0;  ///< wall clock from Clock{0} to the final Clock (0 = unknown)
 };
