@@ -30,8 +30,7 @@ std::optional<double> IntruderTruth::LatestDetection(int node) const {
   return latest_[static_cast<std::size_t>(node)];
 }
 
-void IntruderTruth::Enter(double time, const std::vector<int>& loitered,
-                          std::vector<IntruderEvent>* events) {
+void IntruderTruth::Enter(double time, std::vector<IntruderEvent>* events) {
   rng_ = MakeRng(seed_, static_cast<std::uint64_t>(entered_) + 1);
   node_ = model_.SampleEntry(rng_);
   speed_ = model_.speed().Sample(rng_);
@@ -50,7 +49,7 @@ void IntruderTruth::Pass(int node, double time, const std::vector<int>& loitered
   if (roads_.IsBase(node)) {
     ++lost_;
     events->push_back({IntruderEvent::Kind::kLost, id, node, time, speed_});
-    Enter(time, loitered, events);
+    Enter(time, events);
     return;
   }
   latest_[static_cast<std::size_t>(node)] = time;
@@ -58,7 +57,7 @@ void IntruderTruth::Pass(int node, double time, const std::vector<int>& loitered
   if (std::find(loitered.begin(), loitered.end(), node) != loitered.end()) {
     ++captured_;
     events->push_back({IntruderEvent::Kind::kCaptured, id, node, time, speed_});
-    Enter(time, loitered, events);
+    Enter(time, events);
     return;
   }
   next_ = model_.SampleNext(roads_, node, rng_);
@@ -70,7 +69,7 @@ std::vector<IntruderEvent> IntruderTruth::AdvanceTo(double t, const std::vector<
   std::vector<IntruderEvent> events;
   if (!started_) {
     started_ = true;
-    Enter(0.0, loitered, &events);
+    Enter(0.0, &events);
   }
   // A capture or loss makes the next intruder enter at the same instant; an entry into a node
   // with a loitering agent is a capture too. Guard against an endless chain at one instant.

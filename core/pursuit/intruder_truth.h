@@ -47,7 +47,7 @@ class IntruderTruth {
   double now() const { return now_; }
 
  private:
-  void Enter(double time, const std::vector<int>& loitered, std::vector<IntruderEvent>* events);
+  void Enter(double time, std::vector<IntruderEvent>* events);
   void Pass(int node, double time, const std::vector<int>& loitered,
             std::vector<IntruderEvent>* events);
 

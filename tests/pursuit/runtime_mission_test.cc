@@ -69,7 +69,7 @@ TEST(PursuitOnTheRuntime, TheSameSeedGivesTheSameRunAndAnotherSeedAnother) {
   // Equal up to the wall-clock fields (command send time and latency), which are not simulated.
   auto simulated = [](sim::Payload p) {
     if (auto* s = std::get_if<sim::AgentState>(&p)) s->command_latency_ns = 0;
-    if (auto* c = std::get_if<sim::AgentCommand>(&p)) c->sent_wall_ns = 0;
+    if (auto* cmd = std::get_if<sim::AgentCommand>(&p)) cmd->sent_wall_ns = 0;
     return p;
   };
   ASSERT_EQ(a.samples.size(), b.samples.size());
