@@ -51,9 +51,9 @@ void MetricsAccumulator::Add(const Envelope& e) {
       ++m_.stationary[static_cast<std::size_t>(i)].missed;
       ++m_.missed_deadlines;
     } else if (ev->kind == EventKind::kMission) {
-      if (ev->text == "intruder enter") ++m_.intruders;
-      if (ev->text == "intruder captured") ++m_.captured;
-      if (ev->text == "intruder lost") ++m_.lost;
+      if (ev->text == kIntruderEnter) ++m_.intruders;
+      if (ev->text == kIntruderCaptured) ++m_.captured;
+      if (ev->text == kIntruderLost) ++m_.lost;
     }
   } else if (const auto* a = std::get_if<AgentState>(&e.payload)) {
     auto& am = agents_[a->agent];

@@ -27,6 +27,13 @@ enum class EventKind : std::uint8_t {
   kMission = 4,         ///< mission-defined (text says what)
 };
 
+/// Texts of the pursuit mission's kMission events (the world writes them, the planner and the run
+/// metrics read them): value = the intruder's number, node = where (0 = the base).
+inline constexpr const char* kIntruderEnter = "intruder enter";
+inline constexpr const char* kIntruderPass = "intruder pass";
+inline constexpr const char* kIntruderCaptured = "intruder captured";  ///< agent = the capturer
+inline constexpr const char* kIntruderLost = "intruder lost";          ///< at the base
+
 struct MissionEvent {
   EventKind kind = EventKind::kVisit;
   std::uint32_t agent = 0;

@@ -27,6 +27,20 @@ std::int32_t ScenarioId(const PursuitSetup& setup, int node) {
   return static_cast<std::int32_t>(setup.stationary_ids[static_cast<std::size_t>(node)]);
 }
 
+const char* EventText(pursuit::IntruderEvent::Kind kind) {
+  switch (kind) {
+    case pursuit::IntruderEvent::Kind::kEnter:
+      return kIntruderEnter;
+    case pursuit::IntruderEvent::Kind::kPass:
+      return kIntruderPass;
+    case pursuit::IntruderEvent::Kind::kCaptured:
+      return kIntruderCaptured;
+    case pursuit::IntruderEvent::Kind::kLost:
+      return kIntruderLost;
+  }
+  return "";
+}
+
 class PursuitTruth : public GroundTruth {
  public:
   explicit PursuitTruth(const MissionSpec& spec)
@@ -56,8 +70,7 @@ class PursuitTruth : public GroundTruth {
         w.truth.push_back(ev.time);
       }
       out.Publish(MissionEvent{EventKind::kMission, captured ? who[ev.node] : 0u, id, ev.time,
-                               static_cast<double>(ev.intruder), 0.0,
-                               std::string("intruder ") + pursuit::IntruderEventName(ev.kind)});
+                               static_cast<double>(ev.intruder), 0.0, EventText(ev.kind)});
     }
   }
 
@@ -114,15 +127,14 @@ void PursuitRuntimeCoordinator::Observe(const Knowledge& k) {
     if (node >= 0) coordinator_.Captured(node, ev.time);
   }
   // A loiter that ends without a capture saw no pass: an empty query at its end.
-  for (auto it = loiter_until_.begin(); it != loiter_until_.end();) {
-    if (it->second > k.time + kEps) {
+  for (auto it = loiters_.begin(); it != loiters_.end();) {
+    if (it->second.until > k.time + kEps) {
       ++it;
       continue;
     }
-    const int node = loiter_node_[it->first];
-    answers.push_back({node, it->second, latest_[static_cast<std::size_t>(node)]});
-    loiter_node_.erase(it->first);
-    it = loiter_until_.erase(it);
+    const int node = it->second.node;
+    answers.push_back({node, it->second.until, latest_[static_cast<std::size_t>(node)]});
+    it = loiters_.erase(it);
   }
   coordinator_.Learn(answers, k.time);
 }
@@ -140,9 +152,9 @@ std::vector<AgentCommand> PursuitRuntimeCoordinator::Decide(
     if (it != k.agents.end()) {
       const AgentState& s = it->second;
       a.fuel = s.fuel;
-      if (loiter_until_.count(m.id)) {
-        a.node = loiter_node_[m.id];
-        a.arrival = loiter_until_[m.id];
+      if (const auto l = loiters_.find(m.id); l != loiters_.end()) {
+        a.node = l->second.node;
+        a.arrival = l->second.until;
         a.loitering = true;
       } else if (s.destination != kNoNode) {
         a.node = NodeOf(s.destination);
@@ -172,8 +184,7 @@ std::vector<AgentCommand> PursuitRuntimeCoordinator::Decide(
     const int dest = plan.action[j];
     if (dest == pursuit::kKeep) continue;
     if (dest == st.agents[j].node) {  // loiter above it (no command: the agent stays)
-      loiter_until_[id] = k.time + p.loiter_dwell;
-      loiter_node_[id] = dest;
+      loiters_[id] = {k.time + p.loiter_dwell, dest};
       continue;
     }
     commands.push_back(AgentCommand{id, IdOf(dest), 0});

@@ -35,9 +35,6 @@ struct PursuitSetup {
   std::vector<std::uint32_t> stationary_ids;
 };
 
-/// Event texts of the pursuit mission (MissionEvent.text).
-inline constexpr const char* kIntruderCaptured = "intruder captured";
-
 class PursuitRuntimeMission : public Mission {
  public:
   std::string Name() const override { return "pursuit"; }
@@ -65,10 +62,13 @@ class PursuitRuntimeCoordinator : public Coordinator {
   const MissionSpec& spec_;
   const PursuitSetup& setup_;
   PursuitCoordinator coordinator_;
-  std::vector<std::optional<double>> latest_;     ///< per node: latest detection relayed
-  std::vector<double> answered_;                  ///< per node: time of the last relayed query
-  std::map<std::uint32_t, double> loiter_until_;  ///< per agent id
-  std::map<std::uint32_t, int> loiter_node_;      ///< per agent id
+  std::vector<std::optional<double>> latest_;  ///< per node: latest detection relayed
+  std::vector<double> answered_;               ///< per node: time of the last relayed query
+  struct Loiter {
+    double until = 0.0;
+    int node = -1;
+  };
+  std::map<std::uint32_t, Loiter> loiters_;  ///< agents loitering, by id
 };
 
 }  // namespace vigil::sim
