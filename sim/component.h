@@ -20,6 +20,12 @@ struct StepContext {
   double dt = 0.0;         ///< simulated time until the next step
   bool final = false;      ///< the run ends: consume the inbox, publish nothing
   std::string end_reason;  ///< when final: why ("completed", "interrupted", ...)
+  /// Membership changes at this step (the Clock's): members lost during the step before (their
+  /// samples of it are already out of the inbox), members that join now, and the joining agents'
+  /// last states as the world saw them (sim/lockstep.h).
+  std::vector<std::string> dropped;
+  std::vector<std::string> joined;
+  std::vector<AgentState> resume;
 };
 
 /// Collects what a component publishes during a step; the host stamps source and sequence.

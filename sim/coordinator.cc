@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "sim/lockstep.h"
+
 namespace vigil::sim {
 
 double Knowledge::Slack(std::size_t i) const {
@@ -18,6 +20,17 @@ std::vector<std::uint32_t> Knowledge::Waiting() const {
 KnowledgeTracker::KnowledgeTracker(const MissionSpec& spec) {
   k_.spec = &spec;
   k_.last_visit.assign(spec.stationary.size(), 0.0);
+}
+
+void KnowledgeTracker::Membership(const StepContext& ctx) {
+  for (const auto& name : ctx.dropped)
+    if (const auto id = AgentIdOf(name)) {
+      k_.agents.erase(*id);
+      k_.lost.insert(*id);
+    }
+  for (const auto& name : ctx.joined)
+    if (const auto id = AgentIdOf(name)) k_.lost.erase(*id);
+  for (const auto& s : ctx.resume) k_.agents[s.agent] = s;
 }
 
 void KnowledgeTracker::Absorb(double now, std::span<const Envelope> inbox) {

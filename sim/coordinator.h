@@ -10,9 +10,11 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <set>
 #include <span>
 #include <vector>
 
+#include "sim/component.h"
 #include "sim/envelope.h"
 #include "sim/mission_spec.h"
 
@@ -27,6 +29,7 @@ struct Knowledge {
   std::map<std::uint32_t, AgentState> agents;  ///< latest state per agent id
   std::vector<SensorReport> reports;           ///< sensor answers relayed in the previous step
   std::vector<MissionEvent> events;            ///< the world's events of the previous step
+  std::set<std::uint32_t> lost;  ///< agents lost (dropped by the world): not in `agents`
 
   /// Slack x_i(time) = r_i - (time - last_visit_i) of stationary index i (3.41).
   double Slack(std::size_t i) const;
@@ -40,6 +43,10 @@ class KnowledgeTracker {
   explicit KnowledgeTracker(const MissionSpec& spec);
   /// Absorbs a step's inbox (AgentState, SensorReport, MissionEvent) and sets the decision time.
   void Absorb(double now, std::span<const Envelope> inbox);
+  /// Applies a step's membership changes: a dropped agent leaves `agents` (its claim is
+  /// released) and goes to `lost`; a joining agent's resume state (the world's last view) is
+  /// taken as its latest state. Call before Absorb.
+  void Membership(const StepContext& ctx);
   const Knowledge& knowledge() const { return k_; }
 
  private:

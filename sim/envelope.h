@@ -33,6 +33,9 @@ struct Envelope {
   std::int64_t wall_ns =
       0;  ///< wall clock at publication (not deterministic; ignored by comparisons)
   std::int64_t rx_wall_ns = 0;  ///< wall clock at receipt, set by the transport (not recorded)
+  /// Who really published it, as the transport knows (DDS: the participant's GUID prefix; empty
+  /// in one process). Not recorded: the world checks it against the member it admitted.
+  std::string origin;
   Payload payload;
 
   Topic topic() const { return TopicOf(payload); }

@@ -46,6 +46,9 @@ class Mission {
   /// Default: the sensor detects nothing (pure visitation).
   virtual std::unique_ptr<SensorModel> MakeSensorModel(const MissionSpec& spec,
                                                        std::uint32_t stationary) const;
+  /// Whether agents can decide for themselves (the decentralized variant, and the failover when
+  /// the planner is lost). Default: yes.
+  virtual bool SupportsDecentralized() const { return true; }
   /// Extra validation of the scenario for this mission.
   virtual Validation Validate(const MissionSpec& spec) const;
 };

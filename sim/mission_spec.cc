@@ -3,6 +3,8 @@
 #include <cmath>
 #include <set>
 
+#include "sim/lockstep.h"
+
 namespace vigil::sim {
 
 const char* VariantName(Variant v) { return v == Variant::kCentral ? "central" : "decentralized"; }
@@ -15,6 +17,29 @@ bool ParseVariant(const std::string& text, Variant* out) {
   else
     return false;
   return true;
+}
+
+const char* FaultKindName(FaultKind k) {
+  switch (k) {
+    case FaultKind::kCrash:
+      return "crash";
+    case FaultKind::kRestart:
+      return "restart";
+    case FaultKind::kStart:
+      return "start";
+    case FaultKind::kPause:
+      return "pause";
+  }
+  return "?";
+}
+
+bool ParseFaultKind(const std::string& text, FaultKind* out) {
+  for (auto k : {FaultKind::kCrash, FaultKind::kRestart, FaultKind::kStart, FaultKind::kPause})
+    if (text == FaultKindName(k)) {
+      *out = k;
+      return true;
+    }
+  return false;
 }
 
 std::uint64_t MissionSpec::Steps() const {
@@ -92,7 +117,10 @@ Validation MissionSpec::Validate() const {
   if (!finite_pos(runtime.step_timeout))
     return FieldError{"runtime.step_timeout", "a number of seconds > 0",
                       PrintNumber(runtime.step_timeout)};
-  return std::nullopt;
+  if (!finite_pos(runtime.logger_grace))
+    return FieldError{"runtime.logger_grace", "a number of seconds > 0",
+                      PrintNumber(runtime.logger_grace)};
+  return ValidateFaults(*this);
 }
 
 }  // namespace vigil::sim

@@ -36,6 +36,24 @@ struct MobileSpec {
   std::int32_t start_node = 0;  ///< stationary id, 0 = base
 };
 
+/// One injected fault (runtime.faults, `--fault`): at step `step` the participant named in the
+/// plan ("agent/2", "sensor/3", "planner", "logger") crashes, restarts (a fresh process taking up
+/// its old identity), starts (it was absent until then: a late joiner) or pauses for `seconds` of
+/// wall clock (DDS only: SIGSTOP/SIGCONT; in one process a pause changes nothing).
+enum class FaultKind { kCrash, kRestart, kStart, kPause };
+const char* FaultKindName(FaultKind k);
+/// "crash" | "restart" | "start" | "pause"; false for anything else.
+bool ParseFaultKind(const std::string& text, FaultKind* out);
+
+struct FaultSpec {
+  std::uint64_t step = 0;
+  std::string participant;
+  FaultKind kind = FaultKind::kCrash;
+  double seconds = 0.0;  ///< pause only
+
+  bool operator==(const FaultSpec&) const = default;
+};
+
 struct RuntimeSpec {
   std::string mission = "visitation-team";
   Variant variant = Variant::kCentral;
@@ -45,6 +63,10 @@ struct RuntimeSpec {
   double fuel_reserve = 0.0;
   std::uint32_t sensors_per_process = 1;
   double step_timeout = 10.0;
+  /// Seconds the world holds the clock for a lost logger before it ends the run ("logger lost").
+  double logger_grace = 30.0;
+  /// Deterministic fault schedule, sorted by step (stable). Validate() checks it against the plan.
+  std::vector<FaultSpec> faults;
 };
 
 /// The pursuit mission's model (sim/pursuit/pursuit_runtime_mission.h); set only when

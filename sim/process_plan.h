@@ -48,6 +48,8 @@ class ProcessHost {
 
   /// The world's Clock of a step, stamped (the world publishes it before its components run).
   Envelope StampClock(const Clock& clock);
+  /// A respawned process takes up its predecessor's sequence (a resumed logger: docs/runtime.md).
+  void SetSequence(std::uint64_t next) { seq_ = next; }
   /// One step: `inbox` = samples stamped ctx.step - 1 on Subscriptions(), in consumption order.
   std::vector<Envelope> Step(const StepContext& ctx, std::span<const Envelope> inbox);
 

@@ -52,14 +52,16 @@
       </rtps>
     </participant>
 
-    <!-- Lock-step and mission topics: nothing may be lost, the reader takes samples as they come. -->
+    <!-- Lock-step and mission topics: nothing may be lost, the reader takes samples as they come.
+         Writers keep their last 200 samples for late joiners (transient-local): only the logger's
+         reader asks for them, so that a respawned logger records what its predecessor missed. -->
     <data_writer profile_name="vigil_writer">
       <qos>
         <reliability>
           <kind>RELIABLE</kind>
         </reliability>
         <durability>
-          <kind>VOLATILE</kind>
+          <kind>TRANSIENT_LOCAL</kind>
         </durability>
         <liveliness>
           <kind>AUTOMATIC</kind>
@@ -81,6 +83,14 @@
           <depth>200</depth>
         </historyQos>
       </topic>
+      <!-- A member sends its StepDone once its samples of the step are acknowledged: a short
+           heartbeat period (the writer asks for acknowledgements) bounds that wait. -->
+      <times>
+        <heartbeatPeriod>
+          <sec>0</sec>
+          <nanosec>1000000</nanosec>
+        </heartbeatPeriod>
+      </times>
     </data_writer>
     <data_reader profile_name="vigil_reader">
       <qos>
@@ -96,6 +106,81 @@
             <sec>1</sec>
           </lease_duration>
         </liveliness>
+        <data_sharing>
+          <kind>OFF</kind>
+        </data_sharing>
+      </qos>
+      <topic>
+        <historyQos>
+          <kind>KEEP_ALL</kind>
+        </historyQos>
+      </topic>
+      <times>
+        <heartbeatResponseDelay>
+          <sec>0</sec>
+          <nanosec>0</nanosec>
+        </heartbeatResponseDelay>
+      </times>
+    </data_reader>
+    <!-- The logger's reader: the writers' kept samples reach a respawned logger. -->
+        <data_reader profile_name="vigil_logger_reader">
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+        </reliability>
+        <durability>
+          <kind>TRANSIENT_LOCAL</kind>
+        </durability>
+        <liveliness>
+          <kind>AUTOMATIC</kind>
+          <lease_duration>
+            <sec>1</sec>
+          </lease_duration>
+        </liveliness>
+        <data_sharing>
+          <kind>OFF</kind>
+        </data_sharing>
+      </qos>
+      <topic>
+        <historyQos>
+          <kind>KEEP_ALL</kind>
+        </historyQos>
+      </topic>
+      <times>
+        <heartbeatResponseDelay>
+          <sec>0</sec>
+          <nanosec>0</nanosec>
+        </heartbeatResponseDelay>
+      </times>
+    </data_reader>
+    <!-- vigil/Control: the launcher tells the world of a death, the world tells members of a loss. -->
+    <data_writer profile_name="vigil_control_writer">
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+        </reliability>
+        <durability>
+          <kind>VOLATILE</kind>
+        </durability>
+        <data_sharing>
+          <kind>OFF</kind>
+        </data_sharing>
+      </qos>
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>64</depth>
+        </historyQos>
+      </topic>
+    </data_writer>
+    <data_reader profile_name="vigil_control_reader">
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+        </reliability>
+        <durability>
+          <kind>VOLATILE</kind>
+        </durability>
         <data_sharing>
           <kind>OFF</kind>
         </data_sharing>

@@ -15,27 +15,47 @@ sim::TopicCounts GetCounts(const Field& f) {
   return c;
 }
 
+void AgentToPb(const sim::AgentState& s, pb::AgentStatePb* p) {
+  p->set_agent(s.agent), p->set_x(s.x), p->set_y(s.y), p->set_fuel(s.fuel), p->set_at(s.at);
+  p->set_destination(s.destination), p->set_arrival_time(s.arrival_time);
+  p->set_needs_command(s.needs_command), p->set_out_of_fuel(s.out_of_fuel);
+  p->set_refuels(s.refuels), p->set_fuel_used(s.fuel_used), p->set_distance(s.distance);
+  p->set_command_latency_ns(s.command_latency_ns);
+}
+
+sim::AgentState AgentFromPb(const pb::AgentStatePb& p) {
+  return sim::AgentState{p.agent(),
+                         p.x(),
+                         p.y(),
+                         p.fuel(),
+                         p.at(),
+                         p.destination(),
+                         p.arrival_time(),
+                         p.needs_command(),
+                         p.out_of_fuel(),
+                         p.refuels(),
+                         p.fuel_used(),
+                         p.distance(),
+                         p.command_latency_ns()};
+}
+
 struct ToPb {
   pb::Record* r;
   void operator()(const sim::Clock& c) const {
     auto* p = r->mutable_clock();
-    p->set_step(c.step), p->set_time(c.time), p->set_final(c.final), p->set_free_running(c.free_running),
-        p->set_end_reason(c.end_reason);
+    p->set_step(c.step), p->set_time(c.time), p->set_final(c.final),
+        p->set_free_running(c.free_running), p->set_end_reason(c.end_reason);
     PutCounts(c.expected, p->mutable_expected());
+    for (const auto& n : c.dropped) p->add_dropped(n);
+    for (const auto& n : c.joined) p->add_joined(n);
+    for (const auto& s : c.resume) AgentToPb(s, p->add_resume());
   }
   void operator()(const sim::StepDone& d) const {
     auto* p = r->mutable_step_done();
     p->set_participant(d.participant), p->set_step(d.step);
     PutCounts(d.published, p->mutable_published());
   }
-  void operator()(const sim::AgentState& s) const {
-    auto* p = r->mutable_agent_state();
-    p->set_agent(s.agent), p->set_x(s.x), p->set_y(s.y), p->set_fuel(s.fuel), p->set_at(s.at);
-    p->set_destination(s.destination), p->set_arrival_time(s.arrival_time);
-    p->set_needs_command(s.needs_command), p->set_out_of_fuel(s.out_of_fuel);
-    p->set_refuels(s.refuels), p->set_fuel_used(s.fuel_used), p->set_distance(s.distance);
-    p->set_command_latency_ns(s.command_latency_ns);
-  }
+  void operator()(const sim::AgentState& s) const { AgentToPb(s, r->mutable_agent_state()); }
   void operator()(const sim::AgentCommand& c) const {
     auto* p = r->mutable_agent_command();
     p->set_agent(c.agent), p->set_destination(c.destination), p->set_sent_wall_ns(c.sent_wall_ns);
@@ -78,8 +98,12 @@ bool FromRecord(const pb::Record& r, sim::Envelope* e) {
   switch (r.payload_case()) {
     case pb::Record::kClock: {
       const auto& p = r.clock();
-      e->payload =
-          sim::Clock{p.step(), p.time(), p.final(), p.free_running(), p.end_reason(), GetCounts(p.expected())};
+      sim::Clock c{p.step(),         p.time(),       p.final(),
+                   p.free_running(), p.end_reason(), GetCounts(p.expected())};
+      c.dropped.assign(p.dropped().begin(), p.dropped().end());
+      c.joined.assign(p.joined().begin(), p.joined().end());
+      for (const auto& s : p.resume()) c.resume.push_back(AgentFromPb(s));
+      e->payload = std::move(c);
       return true;
     }
     case pb::Record::kStepDone: {
@@ -88,20 +112,7 @@ bool FromRecord(const pb::Record& r, sim::Envelope* e) {
       return true;
     }
     case pb::Record::kAgentState: {
-      const auto& p = r.agent_state();
-      e->payload = sim::AgentState{p.agent(),
-                                   p.x(),
-                                   p.y(),
-                                   p.fuel(),
-                                   p.at(),
-                                   p.destination(),
-                                   p.arrival_time(),
-                                   p.needs_command(),
-                                   p.out_of_fuel(),
-                                   p.refuels(),
-                                   p.fuel_used(),
-                                   p.distance(),
-                                   p.command_latency_ns()};
+      e->payload = AgentFromPb(r.agent_state());
       return true;
     }
     case pb::Record::kAgentCommand: {
@@ -131,7 +142,7 @@ bool FromRecord(const pb::Record& r, sim::Envelope* e) {
     }
     case pb::Record::kMissionEvent: {
       const auto& p = r.mission_event();
-      if (p.kind() > static_cast<std::uint32_t>(sim::EventKind::kMission)) return false;
+      if (p.kind() > static_cast<std::uint32_t>(sim::kLastEventKind)) return false;
       e->payload = sim::MissionEvent{static_cast<sim::EventKind>(p.kind()),
                                      p.agent(),
                                      p.node(),
@@ -144,6 +155,15 @@ bool FromRecord(const pb::Record& r, sim::Envelope* e) {
     default:
       return false;
   }
+}
+
+pb::Record Deterministic(pb::Record r) {
+  r.set_wall_ns(0);
+  if (r.has_agent_command()) r.mutable_agent_command()->set_sent_wall_ns(0);
+  if (r.has_agent_state()) r.mutable_agent_state()->set_command_latency_ns(0);
+  if (r.has_clock())
+    for (auto& s : *r.mutable_clock()->mutable_resume()) s.set_command_latency_ns(0);
+  return r;
 }
 
 }  // namespace vigil::convert

@@ -10,5 +10,8 @@ namespace vigil::convert {
 pb::Record ToRecord(const sim::Envelope& e);
 /// False when the record holds no sample (the `end` record, or an unknown payload).
 bool FromRecord(const pb::Record& r, sim::Envelope* e);
+/// The record without its wall-clock stamps: what two runs of one scenario, seed and fault
+/// schedule agree on, whatever the transport (`vigil record diff`, `vigil chaos`).
+pb::Record Deterministic(pb::Record r);
 
 }  // namespace vigil::convert

@@ -1,5 +1,7 @@
 #include "services/convert/runtime_convert.h"
 
+#include "sim/lockstep.h"
+
 #include "services/convert/pursuit_convert.h"
 #include "services/convert/sensor_entries.h"
 #include "services/io/input_error.h"
@@ -50,6 +52,16 @@ sim::MissionSpec ToMissionSpec(const pb::Scenario& sc, const std::string& source
   s.runtime.fuel_reserve = r.fuel_reserve();
   if (r.sensors_per_process() != 0) s.runtime.sensors_per_process = r.sensors_per_process();
   if (r.step_timeout() != 0) s.runtime.step_timeout = r.step_timeout();
+  if (r.logger_grace() != 0) s.runtime.logger_grace = r.logger_grace();
+  for (int i = 0; i < r.faults_size(); ++i) {
+    const auto& f = r.faults(i);
+    sim::FaultSpec fs{f.step(), f.participant(), sim::FaultKind::kCrash, f.seconds()};
+    if (!sim::ParseFaultKind(f.kind(), &fs.kind))
+      throw io::InputError(source, "runtime.faults[" + std::to_string(i) + "].kind",
+                           "expected crash, restart, start or pause, got \"" + f.kind() + "\"");
+    s.runtime.faults.push_back(fs);
+  }
+  sim::SortFaults(&s.runtime.faults);
   const sim::Mission* mission = sim::FindMission(s.runtime.mission);
   if (mission == nullptr) {
     std::string names;

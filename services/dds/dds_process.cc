@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <set>
 #include <thread>
@@ -17,6 +19,7 @@
 #include "services/io/input_error.h"
 #include "services/io/json_message.h"
 #include "services/io/recording.h"
+#include "sim/lockstep.h"
 
 #ifndef VIGIL_BUILD_REVISION
 #define VIGIL_BUILD_REVISION "unknown"
@@ -28,6 +31,11 @@ namespace {
 
 std::atomic<bool> g_stop{false};
 void OnSignal(int) { g_stop.store(true); }
+
+using SteadyClock = std::chrono::steady_clock;
+double SecondsSince(SteadyClock::time_point t) {
+  return std::chrono::duration<double>(SteadyClock::now() - t).count();
+}
 
 struct Endpoints {
   std::vector<sim::Topic> pubs, subs;
@@ -46,12 +54,14 @@ bool Has(const std::vector<sim::Topic>& v, sim::Topic t) {
   return std::find(v.begin(), v.end(), t) != v.end();
 }
 
-// Remote endpoints each of our topics must match before the run may start.
+// Remote endpoints each of our topics must match before we announce ready (`present`: the plan
+// entries taking part now, self included).
 std::string UnmatchedEndpoints(const DdsTransport& tr, const std::string& self,
                                const std::vector<sim::ProcessSpec>& plan,
-                               const sim::MissionSpec& spec) {
+                               const std::set<std::string>& present, const sim::MissionSpec& spec) {
   std::map<std::string, Endpoints> all;
-  for (const auto& p : plan) all[p.name] = EndpointsOf(p, spec);
+  for (const auto& p : plan)
+    if (present.count(p.name)) all[p.name] = EndpointsOf(p, spec);
   const auto& mine = all[self];
   std::string missing;
   for (int i = 0; i < sim::kTopicCount; ++i) {
@@ -72,28 +82,48 @@ std::string UnmatchedEndpoints(const DdsTransport& tr, const std::string& self,
   return missing;
 }
 
-std::vector<sim::Envelope> TakeStep(Received& rx, std::uint64_t step,
-                                    const sim::ProcessHost& host) {
-  std::vector<sim::Envelope> inbox;
-  auto it = rx.by_step.find(step);
-  if (it != rx.by_step.end()) {
-    for (auto& e : it->second)
-      if (host.Subscribes(e.topic())) inbox.push_back(std::move(e));
-    rx.by_step.erase(it);
-  }
-  rx.counts.erase(step);
-  std::sort(inbox.begin(), inbox.end(), sim::ConsumeOrder);
-  return inbox;
+using Accept = std::function<bool(const sim::Envelope&)>;
+
+// Samples of `step` this process reads and keeps: from an accepted writer, not dropped by the
+// Clock of the step after (`next_clock`, null in free-running mode).
+bool Keep(const sim::Envelope& e, const sim::ProcessHost& host, const sim::Clock* next_clock,
+          const Accept& accept) {
+  return host.Subscribes(e.topic()) && accept(e) &&
+         (next_clock == nullptr || !sim::DroppedBy(*next_clock, e));
 }
 
-// Free-running: everything that arrived up to `step`, in (step, source, seq) order.
-std::vector<sim::Envelope> TakeUpTo(Received& rx, std::uint64_t step,
-                                    const sim::ProcessHost& host) {
+// Kept samples of `step` per topic short of what `clock` (the Clock of step + 1) announces, as
+// text; empty when all are in.
+std::string ShortOf(Received& rx, std::uint64_t step, const sim::ProcessHost& host,
+                    const sim::Clock& clock, const Accept& accept) {
+  sim::TopicCounts have{};
+  const auto it = rx.by_step.find(step);
+  if (it != rx.by_step.end())
+    for (const auto& e : it->second)
+      if (Keep(e, host, &clock, accept)) ++have[static_cast<int>(e.topic())];
+  std::string short_of;
+  for (int t = 0; t < sim::kTopicCount; ++t)
+    if (host.Subscribes(static_cast<sim::Topic>(t)) && have[t] < clock.expected[t])
+      short_of += std::string(" ") + sim::TopicName(static_cast<sim::Topic>(t)) + " " +
+                  std::to_string(have[t]) + "/" + std::to_string(clock.expected[t]);
+  return short_of;
+}
+
+// Takes the kept samples of every step up to `step` out of the store, in consumption order, and
+// marks older samples stale.
+std::vector<sim::Envelope> TakeUpTo(Received& rx, std::uint64_t step, const sim::ProcessHost& host,
+                                    const sim::Clock* next_clock, const Accept& accept) {
   std::vector<sim::Envelope> inbox;
   while (!rx.by_step.empty() && rx.by_step.begin()->first <= step) {
-    auto part = TakeStep(rx, rx.by_step.begin()->first, host);
-    inbox.insert(inbox.end(), part.begin(), part.end());
+    for (auto& e : rx.by_step.begin()->second)
+      if (Keep(e, host, rx.by_step.begin()->first == step ? next_clock : nullptr, accept))
+        inbox.push_back(std::move(e));
+    rx.by_step.erase(rx.by_step.begin());
   }
+  rx.floor = std::max(rx.floor, step + 1);
+  std::stable_sort(inbox.begin(), inbox.end(), [](const sim::Envelope& a, const sim::Envelope& b) {
+    return a.step != b.step ? a.step < b.step : sim::ConsumeOrder(a, b);
+  });
   return inbox;
 }
 
@@ -118,12 +148,16 @@ int Fail(const std::string& name, const std::string& what, int code) {
   return code;
 }
 
+void Note(const std::string& name, const std::string& what) {
+  std::cerr << "vigil-" << name.substr(0, name.find('/')) << " (" << name << "): " << what << "\n";
+}
+
 /// Joins the domain; on failure prints why and returns the exit code (2: bad profile or
 /// arguments, 1: anything else), else 0.
 int OpenTransport(const ProcessOptions& o, const std::string& self,
                   std::unique_ptr<DdsTransport>* tr) {
   try {
-    *tr = std::make_unique<DdsTransport>(o.domain, self, o.profile);
+    *tr = std::make_unique<DdsTransport>(o.domain, self, o.profile, o.lease, o.participant_id);
   } catch (const std::invalid_argument& e) {
     return Fail(self, e.what(), 2);
   } catch (const std::exception& e) {
@@ -131,6 +165,139 @@ int OpenTransport(const ProcessOptions& o, const std::string& self,
   }
   return 0;
 }
+
+std::string NewRunId() {
+  char hostname[64] = {0};
+  gethostname(hostname, sizeof hostname - 1);
+  std::string ns = std::to_string(sim::WallNanos());
+  ns.insert(0, ns.size() < 19 ? 19 - ns.size() : 0, '0');
+  return ns + "-" + hostname + "-" + std::to_string(getpid());
+}
+
+// The world's side of membership over DDS: which identity each member was admitted with, and the
+// events (deaths, departures, timeouts, returns) that the scheduler turns into losses and joins.
+class WorldMembers {
+ public:
+  WorldMembers(sim::Lockstep& sched, DdsTransport& tr, std::string run_id,
+               const sim::RuntimeSpec& runtime)
+      : sched_(sched), tr_(tr), run_id_(std::move(run_id)), runtime_(runtime) {}
+
+  /// Binds every active member to the identity of its ready announcement (start-up).
+  void BindAll(Received& rx) {
+    for (const auto& n : sched_.Active()) Bind(n, rx.ready.at(n));
+  }
+  /// A member that announced ready with a new identity while it is not active (restarted,
+  /// respawned, late) or while the logger is missing.
+  bool Returned(Received& rx, const std::string& name) const {
+    const auto r = rx.ready.find(name);
+    if (r == rx.ready.end() || retired_.count(r->second.origin)) return false;
+    const auto b = bound_.find(name);
+    return b == bound_.end() || b->second.origin != r->second.origin;
+  }
+  void Bind(const std::string& name, const ReadyNote& note) {
+    bound_[name] = note;
+    origins_[note.origin] = Identity{name, std::numeric_limits<std::uint64_t>::max()};
+  }
+  /// A member lost by the schedule (a crash at the open step): its identity is retired, so that
+  /// nothing it still sends counts, and members stop waiting for its acknowledgements.
+  void Crashed(const std::string& name) {
+    Retire(name);
+    tr_.PublishControl(ControlNote{run_id_, name, "lost", "fault: crash", "", 0});
+  }
+  /// The writer of `e` is the member we admitted under its source name (or ourselves).
+  bool Accepts(const sim::Envelope& e) const {
+    if (e.source == "world") return e.origin == tr_.Origin();
+    const auto o = origins_.find(e.origin);
+    return o != origins_.end() && o->second.name == e.source && e.step < o->second.until;
+  }
+
+  /// Folds what arrived into the open step: StepDones, returns of lost members, and deaths
+  /// reported by the launcher or departures, which it keeps for ApplyLosses. Call under the
+  /// transport lock (it calls nothing of Fast DDS); true when losses wait to be applied.
+  bool Absorb(Received& rx, std::uint64_t step) {
+    if (const auto it = rx.by_step.find(step); it != rx.by_step.end())
+      for (const auto& e : it->second)
+        if (const auto* d = std::get_if<sim::StepDone>(&e.payload); d && Accepts(e))
+          sched_.Report(*d);
+    for (; notes_seen_ < rx.notes.size(); ++notes_seen_) {
+      const auto& n = rx.notes[notes_seen_];
+      if (n.run_id != run_id_ || n.event != "died") continue;
+      Note("world",
+           n.participant + " died (" + n.detail + "); known " +
+               PrintNumber(std::round(static_cast<double>(sim::WallNanos() - n.wall_ns) / 1e4) /
+                           100) +
+               " ms after");
+      losses_.emplace_back(n.participant, n.detail);
+    }
+    for (const auto& [name, b] : bound_)
+      if (const auto g = rx.gone.find(b.origin); g != rx.gone.end())
+        losses_.emplace_back(name, g->second);
+    for (const auto& p : sched_.plan())
+      if (p.role != sim::Role::kWorld &&
+          (!sched_.IsActive(p.name) || (p.role == sim::Role::kLogger && sched_.LoggerMissing())) &&
+          Returned(rx, p.name) && !Scheduled(p.name, step)) {
+        Bind(p.name, rx.ready.at(p.name));
+        sched_.RequestJoin(p.name);
+        Note("world", p.name + " is back (respawned): it joins at the next step");
+      }
+    return !losses_.empty();
+  }
+  /// Applies the losses Absorb found (publishes on vigil/Control: never under the lock).
+  void ApplyLosses() {
+    auto pending = std::move(losses_);
+    losses_.clear();
+    for (const auto& [name, why] : pending) Lose(name, why);
+  }
+  /// Members still missing after the step timeout are lost.
+  void Timeouts(double seconds_open) {
+    if (seconds_open < runtime_.step_timeout) return;
+    for (const auto& n : sched_.Pending())
+      if (sched_.IsActive(n))
+        Lose(n, "no StepDone within " + PrintNumber(runtime_.step_timeout) + " s");
+  }
+  void Lose(const std::string& name, const std::string& why) {
+    if (!sched_.IsActive(name) || !bound_.count(name)) return;
+    const auto before = sched_.LossLog().size();
+    sched_.Lose(name, why);
+    if (sched_.LossLog().size() == before) return;
+    Retire(name);
+    Note("world", "lost " + sched_.LossLog().back());
+    // Members waiting for this member's acknowledgements stop waiting.
+    tr_.PublishControl(ControlNote{run_id_, name, "lost", why, "", 0});
+  }
+
+ private:
+  // A scheduled restart/start is admitted at its own step boundary (JoinsDue), not earlier.
+  bool Scheduled(const std::string& name, std::uint64_t step) const {
+    if (name == "logger") return false;  // a logger is taken back at once (the world holds for it)
+    for (const auto& f : runtime_.faults)
+      if (f.participant == name && f.step > step &&
+          (f.kind == sim::FaultKind::kRestart || f.kind == sim::FaultKind::kStart))
+        return true;
+    return false;
+  }
+  // Samples stamped from the open step on no longer count (those before were committed).
+  void Retire(const std::string& name) {
+    const auto b = bound_.find(name);
+    if (b == bound_.end()) return;
+    retired_.insert(b->second.origin);
+    origins_[b->second.origin].until = sched_.step();
+    bound_.erase(b);
+  }
+  struct Identity {
+    std::string name;
+    std::uint64_t until;  ///< samples stamped before this step are this member's
+  };
+  sim::Lockstep& sched_;
+  DdsTransport& tr_;
+  std::string run_id_;
+  const sim::RuntimeSpec& runtime_;
+  std::map<std::string, ReadyNote> bound_;
+  std::set<std::string> retired_;
+  std::map<std::string, Identity> origins_;  ///< every identity admitted, by origin
+  std::size_t notes_seen_ = 0;
+  std::vector<std::pair<std::string, std::string>> losses_;
+};
 
 }  // namespace
 
@@ -155,178 +322,197 @@ int RunWorld(const ProcessOptions& o) {
     if (!o.variant.empty() && !sim::ParseVariant(o.variant, &spec.runtime.variant))
       throw io::InputError("--variant", "", "expected central or decentralized, got " + o.variant);
     if (o.mission_time > 0) spec.runtime.mission_time = o.mission_time;
-    if (auto e = spec.Validate()) throw io::InputError("--mission-time", *e);
+    for (const auto& text : o.faults) {
+      std::string why;
+      if (!sim::AddFaults(text, &spec, &why)) throw io::InputError("--fault", "", why);
+    }
+    if (auto e = spec.Validate()) throw io::InputError("--mission-time/--fault", *e);
   } catch (const io::InputError& e) {
     return Fail(self, e.what(), 2);
   }
-  const auto plan = sim::PlanProcesses(spec);
-  std::vector<std::string> members, participants;
-  for (const auto& p : plan) {
-    participants.push_back(p.name);
-    if (p.role != sim::Role::kWorld) members.push_back(p.name);
-  }
+  sim::Lockstep sched(spec);
+  const auto& plan = sched.plan();
+  std::vector<std::string> participants;
+  for (const auto& p : plan) participants.push_back(p.name);
   std::unique_ptr<DdsTransport> tr;
   if (const int rc = OpenTransport(o, self, &tr)) return rc;
   sim::ProcessHost host(self, true, sim::MakeComponents(plan.front(), spec, nullptr));
   const auto ep = EndpointsOf(plan.front(), spec);
   tr->CreateEndpoints(ep.pubs, ep.subs);
+  tr->CreateControl(true, true);
   tr->SubscribeConfig();
   RunConfig config;
-  char hostname[64] = {0};
-  gethostname(hostname, sizeof hostname - 1);
-  config.run_id = std::string(hostname) + "-" + std::to_string(getpid()) + "-" +
-                  std::to_string(sim::WallNanos());
+  config.run_id = o.run_id.empty() ? NewRunId() : o.run_id;
   config.scenario_json = json;
   config.variant = sim::VariantName(spec.runtime.variant);
   config.mission = spec.runtime.mission;
   config.mission_time = spec.runtime.mission_time;
   config.participants = participants;
   tr->PublishConfig(config, spec);
+  WorldMembers members(sched, *tr, config.run_id, spec.runtime);
 
-  // Discovery: every member ready (its endpoints matched), ours matched, no second world.
-  std::string foreign;
+  // Discovery: every member present at the start ready (its endpoints matched) and ours matched.
+  // An older run on the domain wins: this world refuses to start, the running set never notices.
+  std::set<std::string> present{self};
+  for (const auto& n : sched.Active()) present.insert(n);
+  std::string older;
   const bool ready = tr->Wait(
       [&](Received& rx) {
-        foreign = rx.foreign_config;
-        if (!foreign.empty()) return true;
-        for (const auto& m : members)
+        for (const auto& [id, c] : rx.configs)
+          if (id < config.run_id) older = id;
+        if (!older.empty()) return true;
+        for (const auto& m : sched.Active())
           if (!rx.ready.count(m)) return false;
-        return UnmatchedEndpoints(*tr, self, plan, spec).empty();
+        return UnmatchedEndpoints(*tr, self, plan, present, spec).empty();
       },
       o.discovery_timeout, &g_stop);
-  if (!foreign.empty())
+  if (!older.empty())
     return Fail(self,
                 "domain " + std::to_string(o.domain) + " is in use by another process set (run " +
-                    foreign + "): pick another --domain",
+                    older + "); this set did not start: pick another --domain",
                 1);
   if (g_stop) return Fail(self, "interrupted before the run started", 130);
   if (!ready) {
     std::vector<std::string> missing;
     tr->With([&](Received& rx) {
-      for (const auto& m : members)
+      for (const auto& m : sched.Active())
         if (!rx.ready.count(m)) missing.push_back(m);
     });
     return Fail(
         self,
-        "not every participant joined within " + std::to_string(o.discovery_timeout) +
+        "not every participant joined within " + PrintNumber(o.discovery_timeout) +
             " s; missing: " +
-            (missing.empty() ? "(none; unmatched:" + UnmatchedEndpoints(*tr, self, plan, spec) + ")"
-                             : Joined(missing)) +
+            (missing.empty()
+                 ? "(none; unmatched:" + UnmatchedEndpoints(*tr, self, plan, present, spec) + ")"
+                 : Joined(missing)) +
             ". Start them on domain " + std::to_string(o.domain) +
             " with the same profile (or use vigil launch)",
         1);
   }
-  tr->With([](Received& rx) { rx.problems.clear(); });
+  tr->With([&](Received& rx) {
+    rx.problems.clear();
+    members.BindAll(rx);
+  });
 
   const bool free_running = o.rate_hz > 0;
   const std::uint64_t last = spec.Steps();
-  const double dt = spec.runtime.step;
-  std::string reason = "completed";
-  std::vector<std::string> lost;
-  std::string problems;
-  sim::TopicCounts previous{};
-  const auto start = std::chrono::steady_clock::now();
+  std::optional<sim::EndReason> end;
+  std::string failure;
+  const auto start = SteadyClock::now();
+  bool opened = false;
   std::uint64_t k = 0;
-  for (;; ++k) {
-    if (g_stop && reason == "completed") reason = "interrupted";
-    sim::Clock clock{
-        k,       static_cast<double>(k) * dt, k > last || reason != "completed", free_running, "",
-        previous};
-    if (clock.final) clock.end_reason = reason;
-    const sim::Envelope ce = host.StampClock(clock);
-    tr->Publish(ce);
-    if (clock.final) break;
-    const sim::StepContext ctx{k, clock.time, dt, false, ""};
-    std::vector<sim::Envelope> inbox;
-    if (k > 0 && !free_running) {
-      const auto want = previous[static_cast<int>(sim::Topic::kAgentState)];
+  for (;;) {
+    // Scheduled joins: hold the boundary until each is back (vigil launch starts it).
+    for (const auto& n : sched.JoinsDue()) {
+      bool back = false;
       tr->Wait(
           [&](Received& rx) {
-            return rx.counts[k - 1][static_cast<int>(sim::Topic::kAgentState)] >= want;
+            back = members.Returned(rx, n);
+            if (back) members.Bind(n, rx.ready.at(n));
+            return back;
           },
-          spec.runtime.step_timeout, &g_stop);
+          o.discovery_timeout, &g_stop);
+      if (back)
+        sched.RequestJoin(n);
+      else if (!g_stop)
+        Note(self, n + " was scheduled to join at step " + std::to_string(opened ? k + 1 : 0) +
+                       " but did not announce itself within " + PrintNumber(o.discovery_timeout) +
+                       " s; the run goes on without it");
     }
-    if (k > 0)
+    if (g_stop && !end) end = sim::EndReason::kInterrupted;
+    if (opened && k + 1 > last && !end) end = sim::EndReason::kCompleted;
+    const sim::Clock clock = sched.OpenStep(end);
+    k = clock.step;
+    opened = true;
+    for (const auto& n : sched.CrashesNow()) members.Crashed(n);
+    sim::Clock stamped = clock;
+    stamped.free_running = free_running;
+    tr->Publish(host.StampClock(stamped));
+    if (clock.final) break;
+    sim::StepContext ctx{k, clock.time, spec.runtime.step, false, ""};
+    ctx.dropped = clock.dropped;
+    ctx.joined = clock.joined;
+    ctx.resume = clock.resume;
+    const Accept accept = [&](const sim::Envelope& e) { return members.Accepts(e); };
+    std::vector<sim::Envelope> inbox;
+    if (k > 0) {
+      if (!free_running)
+        tr->Wait([&](Received& rx) { return ShortOf(rx, k - 1, host, clock, accept).empty(); },
+                 spec.runtime.step_timeout, &g_stop);
       tr->With([&](Received& rx) {
-        inbox = free_running ? TakeUpTo(rx, k - 1, host) : TakeStep(rx, k - 1, host);
+        inbox = TakeUpTo(rx, k - 1, host, free_running ? nullptr : &clock, accept);
       });
+    }
+    sched.ObserveInbox(inbox);
     const auto out = host.Step(ctx, inbox);
     PublishAll(*tr, host, out);
-    sim::TopicCounts counts{};
-    ++counts[static_cast<int>(sim::Topic::kClock)];
-    for (const auto& e : out) ++counts[static_cast<int>(e.topic())];
+    sched.AddWorldOutputs(out);
     if (free_running) {
       std::this_thread::sleep_until(
           start + std::chrono::duration<double>(static_cast<double>(k + 1) / o.rate_hz));
       continue;
     }
-    // Every member's StepDone{k}, or the run ends naming who is missing.
-    std::set<std::string> done;
-    auto all_done = [&](Received& rx) {
-      done.clear();
-      for (const auto& e : rx.by_step[k])
-        if (const auto* d = std::get_if<sim::StepDone>(&e.payload)) done.insert(d->participant);
-      return done.size() >= members.size();
-    };
-    bool ok = tr->Wait([&](Received& rx) { return all_done(rx) || !rx.problems.empty(); },
-                       spec.runtime.step_timeout, &g_stop);
-    if (ok && done.size() < members.size())
-      ok = tr->Wait(all_done, 1.0, &g_stop);  // a problem: grace
-    // Step k's samples: ours plus what every StepDone announced (a lost member's are not counted,
-    // so the others do not wait for them at the final clock).
-    tr->With([&](Received& rx) {
-      for (const auto& e : rx.by_step[k])
-        if (const auto* d = std::get_if<sim::StepDone>(&e.payload))
-          for (int t = 0; t < sim::kTopicCount; ++t) counts[t] += d->published[t];
-      if (!ok && !g_stop) problems = Joined(rx.problems);
-    });
-    previous = counts;
-    if (!ok && !g_stop) {
-      for (const auto& m : members)
-        if (!done.count(m)) lost.push_back(m);
-      reason = "participant lost: " + Joined(lost);
-      // Samples a lost member published before dying are in the step too: count what arrived.
-      tr->With([&](Received& rx) {
-        sim::TopicCounts own{};
-        ++own[static_cast<int>(sim::Topic::kClock)];
-        for (const auto& e : out) ++own[static_cast<int>(e.topic())];
-        for (int t = 0; t < sim::kTopicCount; ++t)
-          previous[t] = std::max(previous[t], own[t] + rx.counts[k][t]);
-      });
+    // Every active member's StepDone{k}; losses are decided here, by the scheduler's rule.
+    const auto opened_at = SteadyClock::now();
+    SteadyClock::time_point logger_missing_since{};
+    for (;;) {
+      bool complete = false;
+      tr->Wait(
+          [&](Received& rx) {
+            const bool losses = members.Absorb(rx, k);
+            complete = sched.Complete();
+            return complete || losses;
+          },
+          0.05, &g_stop);
+      members.ApplyLosses();
+      complete = sched.Complete();
+      if (complete || g_stop) break;
+      members.Timeouts(SecondsSince(opened_at));
+      if (sched.LoggerMissing()) {
+        if (logger_missing_since == SteadyClock::time_point{})
+          logger_missing_since = SteadyClock::now();
+        if (SecondsSince(logger_missing_since) > spec.runtime.logger_grace) {
+          end = sim::EndReason::kLoggerLost;
+          failure = "no logger came back within runtime.logger_grace = " +
+                    PrintNumber(spec.runtime.logger_grace) + " s";
+          break;
+        }
+      } else {
+        logger_missing_since = {};
+      }
     }
+    if (g_stop && !end) end = sim::EndReason::kInterrupted;
   }
-  const double loop_wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  // Final: wait for the members still alive to consume the last step (the logger closes the file).
-  std::vector<std::string> alive;
-  for (const auto& m : members)
-    if (std::find(lost.begin(), lost.end(), m) == lost.end()) alive.push_back(m);
+  const double loop_wall = SecondsSince(start);
+  // Final: wait for the members still active to consume the last step (the logger closes the file).
+  auto active = sched.Active();
+  if (sched.LoggerMissing())
+    active.erase(std::remove(active.begin(), active.end(), "logger"), active.end());
   const bool all_final = tr->Wait(
       [&](Received& rx) {
-        std::size_t n = 0;
-        for (const auto& e : rx.by_step[k])
-          if (std::holds_alternative<sim::StepDone>(e.payload)) ++n;
-        return n >= alive.size();
+        std::set<std::string> done;
+        if (const auto it = rx.by_step.find(k); it != rx.by_step.end())
+          for (const auto& e : it->second)
+            if (const auto* d = std::get_if<sim::StepDone>(&e.payload); d && members.Accepts(e))
+              done.insert(d->participant);
+        for (const auto& n : active)
+          if (!done.count(n)) return false;
+        return true;
       },
       10.0);
   // A member's final StepDone means it consumed the final Clock and everything before it, so
   // nothing of ours is still in flight. Waiting for acknowledgements then only waits for readers
   // of members that already left (until their lease expires): about 3 s per run for nothing.
   if (!all_final) tr->Flush(2.0);
-  const double wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::cerr << "vigil-world: " << reason << " after " << k << " steps in " << loop_wall << " s ("
+  const double wall = SecondsSince(start);
+  std::cerr << "vigil-world: " << sim::EndReasonText(end.value_or(sim::EndReason::kCompleted))
+            << " after " << k << " steps in " << loop_wall << " s ("
             << static_cast<double>(k) / std::max(loop_wall, 1e-9) << " steps/s), then "
             << wall - loop_wall << " s for the last StepDones and acknowledgements\n";
-  if (reason == "completed") return 0;
-  if (reason == "interrupted") return 130;
-  return Fail(self,
-              reason + " (" +
-                  (problems.empty()
-                       ? "no StepDone within " + std::to_string(spec.runtime.step_timeout) + " s"
-                       : problems) +
-                  "); the recording ends at step " + std::to_string(k),
-              1);
+  for (const auto& l : sched.LossLog()) std::cerr << "vigil-world: lost " << l << "\n";
+  if (end == sim::EndReason::kCompleted) return 0;
+  if (end == sim::EndReason::kInterrupted) return 130;
+  return Fail(self, std::string(sim::EndReasonText(*end)) + ": " + failure, 1);
 }
 
 int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const ProcessOptions& o) {
@@ -334,23 +520,45 @@ int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const Proce
   std::unique_ptr<DdsTransport> tr;
   if (const int rc = OpenTransport(o, self, &tr)) return rc;
   tr->SubscribeConfig();
+  // Our run's configuration: the one vigil launch named, or else the oldest one on the domain.
   RunConfig config;
-  if (!tr->Wait([&](Received& rx) { return rx.has_config; }, o.discovery_timeout, &g_stop)) {
+  const bool got_config = tr->Wait(
+      [&](Received& rx) {
+        if (!o.run_id.empty()) {
+          const auto it = rx.configs.find(o.run_id);
+          if (it == rx.configs.end()) return false;
+          config = it->second;
+          return true;
+        }
+        if (rx.configs.empty()) return false;
+        config = rx.configs.begin()->second;
+        return true;
+      },
+      o.discovery_timeout, &g_stop);
+  if (!got_config) {
     if (g_stop) return 130;
     return Fail(
         self,
-        "no world announced a mission on domain " + std::to_string(o.domain) + " within " +
-            std::to_string(o.discovery_timeout) +
+        "no world announced " + (o.run_id.empty() ? "a mission" : "run " + o.run_id) +
+            " on domain " + std::to_string(o.domain) + " within " +
+            PrintNumber(o.discovery_timeout) +
             " s: start vigil-world with the same --domain and profile (or use vigil launch)",
         1);
   }
-  tr->With([&](Received& rx) { config = rx.config; });
+  if (config.protocol_version != kProtocolVersion)
+    return Fail(self,
+                "the world speaks protocol version " + std::to_string(config.protocol_version) +
+                    ", this process version " + std::to_string(kProtocolVersion) +
+                    ": run processes of one build",
+                2);
+  const std::string world_origin = config.origin;
   sim::MissionSpec spec;
   try {
     pb::Scenario sc;
     io::ParseJsonMessage(config.scenario_json, "MissionConfig.scenario_json", &sc);
     sc.mutable_runtime()->set_variant(config.variant);
     sc.mutable_runtime()->set_mission_time(config.mission_time);
+    sc.mutable_runtime()->clear_faults();  // the world applies the schedule; members need none
     spec = convert::ToMissionSpec(sc, "MissionConfig.scenario_json");
   } catch (const io::InputError& e) {
     return Fail(self, e.what(), 2);
@@ -366,26 +574,43 @@ int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const Proce
                 2);
   }
   std::unique_ptr<io::RecordingWriter> writer;
+  std::uint64_t resume_from = 0;  // a resumed logger: the first step it records
   if (role == sim::Role::kLogger) {
     try {
-      writer = std::make_unique<io::RecordingWriter>(
-          o.out, io::MakeRecordingHeader(spec, config.scenario_json, "dds", config.participants,
-                                         VIGIL_BUILD_REVISION));
+      if (o.resume) {
+        writer = io::RecordingWriter::Resume(o.out, &resume_from);
+        Note(self,
+             "resuming " + o.out + " after step " +
+                 (resume_from == 0 ? std::string("(none)") : std::to_string(resume_from - 1)));
+      } else {
+        writer = std::make_unique<io::RecordingWriter>(
+            o.out, io::MakeRecordingHeader(spec, config.scenario_json, "dds", config.participants,
+                                           VIGIL_BUILD_REVISION));
+      }
     } catch (const std::exception& e) {
       return Fail(self, e.what(), 1);
     }
+    tr->SetReaderProfile("vigil_logger_reader");
+    // The writers' kept samples of steps already on disk are not wanted.
+    tr->With([&](Received& rx) { rx.floor = resume_from; });
   }
   sim::ProcessHost host(self, false, sim::MakeComponents(*me, spec, writer.get()));
   const auto ep = EndpointsOf(*me, spec);
   tr->CreateEndpoints(ep.pubs, ep.subs);
-  if (!tr->Wait([&](Received&) { return UnmatchedEndpoints(*tr, self, plan, spec).empty(); },
-                o.discovery_timeout, &g_stop)) {
+  tr->CreateControl(false, true);
+  std::set<std::string> present;
+  for (const auto& p : plan) present.insert(p.name);
+  if (!tr->Wait(
+          [&](Received&) { return UnmatchedEndpoints(*tr, self, plan, present, spec).empty(); },
+          o.join || o.resume ? 2.0 : o.discovery_timeout, &g_stop)) {
     if (g_stop) return 130;
-    return Fail(self,
-                "endpoints did not match within " + std::to_string(o.discovery_timeout) +
-                    " s:" + UnmatchedEndpoints(*tr, self, plan, spec) +
-                    " (are all processes of the run started, on the same domain and profile?)",
-                1);
+    // A joiner finds only the members still in the run: it goes on once its world matched.
+    if (!(o.join || o.resume))
+      return Fail(self,
+                  "endpoints did not match within " + PrintNumber(o.discovery_timeout) +
+                      " s:" + UnmatchedEndpoints(*tr, self, plan, present, spec) +
+                      " (are all processes of the run started, on the same domain and profile?)",
+                  1);
   }
   sim::Envelope ready;
   ready.step = kReadyStep;
@@ -394,28 +619,55 @@ int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const Proce
   ready.payload = sim::StepDone{self, kReadyStep, {}};
   tr->Publish(ready);
 
+  const Accept accept = [&](const sim::Envelope& e) {
+    return e.source != "world" || e.origin == world_origin;
+  };
+  // The first step we take part in: Clock{0} for a member of the start, the Clock that names us
+  // in `joined` for a joiner, and for a resumed logger the first step not on disk.
+  std::uint64_t next = 0;
+  bool started = false;
   const double clock_timeout = 3 * spec.runtime.step_timeout + 10;
-  for (std::uint64_t next = 0;; ++next) {
+  std::size_t notes_at_step = 0;
+  for (;;) {
     sim::Clock clock;
-    std::string world_problem;
+    std::string world_gone;
+    bool dropped_me = false;
     const auto has_clock = [&](Received& rx) {
-      for (const auto& e : rx.by_step[next])
-        if (const auto* c = std::get_if<sim::Clock>(&e.payload)) {
-          clock = *c;
-          return true;
+      if (const auto g = rx.gone.find(world_origin); g != rx.gone.end()) world_gone = g->second;
+      for (auto it = rx.by_step.lower_bound(started ? next : 0); it != rx.by_step.end(); ++it) {
+        for (const auto& e : it->second) {
+          const auto* c = std::get_if<sim::Clock>(&e.payload);
+          if (c == nullptr || !accept(e)) continue;
+          if (started && std::binary_search(c->dropped.begin(), c->dropped.end(), self) &&
+              c->step >= next) {
+            dropped_me = true;
+            clock = *c;
+            return true;
+          }
+          const bool mine =
+              started
+                  ? c->step == next
+                  : (o.resume
+                         ? c->step == resume_from + 1
+                         : (o.join ? std::binary_search(c->joined.begin(), c->joined.end(), self)
+                                   : c->step == 0));
+          if (mine) {
+            clock = *c;
+            return true;
+          }
         }
-      for (const auto& p : rx.problems)
-        if (p.find("Clock") != std::string::npos) world_problem = p;
-      return !world_problem.empty();
+      }
+      return !world_gone.empty();
     };
     bool got = false;
-    if (next == 0) {
+    if (!started) {
       // Our writer matching the world's reader does not mean the world's reader has matched us
       // yet; a volatile reader drops what came before its own match. So the ready announcement
-      // is repeated until the world answers with Clock{0} (the world counts each member once).
-      const auto until =
-          std::chrono::steady_clock::now() + std::chrono::duration<double>(clock_timeout);
-      while (!got && !g_stop && std::chrono::steady_clock::now() < until) {
+      // is repeated until the world answers with the Clock that admits us.
+      const auto until = SteadyClock::now() +
+                         std::chrono::duration<double>(o.join ? o.discovery_timeout + clock_timeout
+                                                              : clock_timeout);
+      while (!got && !g_stop && SteadyClock::now() < until) {
         got = tr->Wait(has_clock, kReadyRepeat, &g_stop);
         if (!got) {
           ready.wall_ns = sim::WallNanos();
@@ -426,25 +678,37 @@ int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const Proce
       got = tr->Wait(has_clock, clock_timeout, &g_stop);
     }
     if (g_stop) return 130;
-    if (!got || !world_problem.empty())
+    if (dropped_me)
+      return Fail(self,
+                  "the world dropped this process from the run at step " +
+                      std::to_string(clock.step - 1) + " (it was lost: paused or too slow)",
+                  3);
+    if (!got || (!world_gone.empty() && clock.step != next))
       return Fail(self,
                   "the world stopped answering before step " + std::to_string(next) + " (" +
-                      (world_problem.empty() ? "no Clock" : world_problem) + ")",
+                      (world_gone.empty() ? "no Clock" : "the world " + world_gone) + ")",
                   1);
+    const bool first = !started;
+    if (first) {
+      next = clock.step;
+      started = true;
+      if (o.resume && next > 0) {
+        // Our predecessor's StepDone of the step before is not on disk yet: make it again (a
+        // logger publishes exactly its StepDone each step, so its sequence is the step).
+        host.SetSequence(next - 1);
+        const sim::StepContext prev{next - 1, static_cast<double>(next - 1) * spec.runtime.step,
+                                    spec.runtime.step, false, ""};
+        for (const auto& e : host.Step(prev, {})) tr->Loopback(e);
+      }
+    }
     std::vector<sim::Envelope> inbox;
-    if (next > 0) {
+    const bool consume = next > 0 && (!first || o.resume);  // a joiner consumes nothing first
+    if (consume) {
       std::string short_of;
       const bool complete =
           clock.free_running || tr->Wait(
                                     [&](Received& rx) {
-                                      short_of.clear();
-                                      for (int t = 0; t < sim::kTopicCount; ++t)
-                                        if (host.Subscribes(static_cast<sim::Topic>(t)) &&
-                                            rx.counts[next - 1][t] < clock.expected[t])
-                                          short_of += std::string(" ") +
-                                                      sim::TopicName(static_cast<sim::Topic>(t)) +
-                                                      " " + std::to_string(rx.counts[next - 1][t]) +
-                                                      "/" + std::to_string(clock.expected[t]);
+                                      short_of = ShortOf(rx, next - 1, host, clock, accept);
                                       return short_of.empty();
                                     },
                                     spec.runtime.step_timeout, &g_stop);
@@ -452,15 +716,29 @@ int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const Proce
       if (!complete)
         return Fail(self,
                     "samples of step " + std::to_string(next - 1) + " missing after " +
-                        std::to_string(spec.runtime.step_timeout) + " s:" + short_of,
+                        PrintNumber(spec.runtime.step_timeout) + " s:" + short_of,
                     1);
-      tr->With([&](Received& rx) {
-        inbox = clock.free_running ? TakeUpTo(rx, next - 1, host) : TakeStep(rx, next - 1, host);
-      });
     }
-    const sim::StepContext ctx{next, clock.time, spec.runtime.step, clock.final, clock.end_reason};
-    const auto out = host.Step(ctx, inbox);
+    tr->With([&](Received& rx) {
+      if (next > 0)  // a joiner discards what came before its first step
+        inbox = TakeUpTo(rx, next - 1, host, clock.free_running ? nullptr : &clock, accept);
+      if (!consume) inbox.clear();
+      notes_at_step = rx.notes.size();
+    });
+    sim::StepContext ctx{next, clock.time, spec.runtime.step, clock.final, clock.end_reason};
+    ctx.dropped = clock.dropped;
+    ctx.joined = clock.joined;
+    ctx.resume = clock.resume;
+    auto out = host.Step(ctx, inbox);
+    // The StepDone goes last, once every reader has our samples of the step: a member that dies
+    // after its StepDone reached the world leaves nothing half-delivered (sim/lockstep.h).
+    sim::Envelope done = out.back();
+    out.pop_back();
     PublishAll(*tr, host, out);
+    if (!out.empty())
+      tr->WaitAcked(spec.runtime.step_timeout,
+                    [&](Received& rx) { return rx.notes.size() > notes_at_step; });
+    PublishAll(*tr, host, {done});
     if (clock.final) {
       // Give the final StepDone time to be acknowledged by the world. Readers of processes that
       // already left (the logger closes the file at the final Clock) never acknowledge: a longer
@@ -468,6 +746,7 @@ int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const Proce
       tr->Flush(1.0);
       return 0;
     }
+    ++next;
   }
 }
 

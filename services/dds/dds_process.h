@@ -11,8 +11,13 @@
 /// endpoints to match, announces ready, then for each Clock{k} waits until it holds the number of
 /// samples of step k-1 the clock announces, runs its components and publishes StepDone{k}.
 ///
+/// Membership, loss and faults follow sim/lockstep.h (docs/runtime.md): the world admits each
+/// member by its DDS identity at start-up and ignores any other writer of that name; a member is
+/// lost when vigil launch reports its death (vigil/Control), when it leaves, or when it misses
+/// StepDone for runtime.step_timeout; the run goes on without it.
+///
 /// Exit codes: 0 done, 1 runtime failure (message on stderr says what), 2 bad input or profile,
-/// 130 stopped by SIGINT/SIGTERM.
+/// 3 (members) dropped from the run by the world, 130 stopped by SIGINT/SIGTERM.
 
 #include <cstdint>
 #include <string>
@@ -26,13 +31,20 @@ struct ProcessOptions {
   int domain = 0;
   std::string profile = "deploy/profiles/vigil.xml";
   double discovery_timeout = 30.0;  ///< seconds to wait for the configuration and for matching
+  std::string run_id;  ///< the run to take part in (vigil launch passes it); empty: the first seen
+  double lease = 0.0;  ///< participant lease in seconds (0: the profile's)
+  int participant_id = -1;  ///< DDS participant id (its ports); -1: the first free one
   // world only
   std::string scenario;
   std::string variant;        ///< overrides the scenario's runtime.variant when set
   double mission_time = 0.0;  ///< overrides runtime.mission_time when > 0
   double rate_hz = 0.0;       ///< > 0: free-running, one step every 1/rate s of wall clock
+  std::vector<std::string> faults;  ///< --fault texts, added to runtime.faults
+  // sensor, agent only
+  bool join = false;  ///< a restarted or late process: wait for the Clock that admits it
   // logger only
   std::string out;  ///< recording path
+  bool resume = false;  ///< append to `out` (a respawned logger) instead of creating it
 };
 
 /// SIGINT/SIGTERM request a clean stop (the loops poll it).

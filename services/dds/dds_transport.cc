@@ -11,8 +11,10 @@
 #include <stdexcept>
 #include <thread>
 
+#include <fastdds/rtps/common/InstanceHandle.h>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
@@ -21,6 +23,7 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <sstream>
 
 #include "vigilPubSubTypes.h"
 
@@ -52,15 +55,23 @@ struct DdsTransport::Impl {
   fdds::DataWriter* config_writer = nullptr;
   fdds::DataReader* config_reader = nullptr;
 
-  void Push(sim::Envelope e) {
+  std::string own_origin;
+  std::array<bool, sim::kTopicCount> written{};  ///< wrote since the last WaitAcked
+  fdds::Topic* control_topic = nullptr;
+  fdds::DataWriter* control_writer = nullptr;
+  fdds::DataReader* control_reader = nullptr;
+  std::unique_ptr<fdds::DomainParticipantListener> participant_listener;
+  std::string reader_profile = "vigil_reader";
+
+  void Push(sim::Envelope e, std::string origin) {
     {
       std::lock_guard<std::mutex> lock(mu);
-      if (e.source == self) return;
+      if (origin == own_origin) return;
       e.rx_wall_ns = sim::WallNanos();
+      e.origin = std::move(origin);
       if (const auto* d = std::get_if<sim::StepDone>(&e.payload); d && d->step == kReadyStep) {
-        rx.ready.insert(d->participant);
-      } else {
-        ++rx.counts[e.step][static_cast<int>(e.topic())];
+        rx.ready[d->participant] = ReadyNote{e.origin, ++rx.ready_count};
+      } else if (e.step >= rx.floor) {
         rx.by_step[e.step].push_back(std::move(e));
       }
     }
@@ -77,6 +88,23 @@ struct DdsTransport::Impl {
 
 namespace {
 
+std::string PrefixText(const eprosima::fastrtps::rtps::GuidPrefix_t& p) {
+  std::ostringstream os;
+  os << p;
+  return os.str();
+}
+
+std::string OriginOf(const eprosima::fastrtps::rtps::InstanceHandle_t& handle);
+
+// The writer's participant (the publication handle is the writer's GUID).
+std::string OriginOf(const fdds::SampleInfo& info) { return OriginOf(info.publication_handle); }
+
+std::string OriginOf(const eprosima::fastrtps::rtps::InstanceHandle_t& handle) {
+  eprosima::fastrtps::rtps::GUID_t guid;
+  eprosima::fastrtps::rtps::iHandle2GUID(guid, handle);
+  return PrefixText(guid.guidPrefix);
+}
+
 template <typename T>
 class SampleListener : public fdds::DataReaderListener {
  public:
@@ -85,18 +113,21 @@ class SampleListener : public fdds::DataReaderListener {
     T sample;
     fdds::SampleInfo info;
     while (reader->take_next_sample(&sample, &info) == RC::RETCODE_OK)
-      if (info.valid_data) impl_->Push(FromIdl(sample));
+      if (info.valid_data) impl_->Push(FromIdl(sample), OriginOf(info));
   }
   void on_liveliness_changed(fdds::DataReader*, const fdds::LivelinessChangedStatus& s) override {
+    // Informational only: a paused process loses liveliness and regains it (not a loss).
     if (s.not_alive_count_change > 0)
-      impl_->Problem(std::string("liveliness lost on a ") + sim::TopicName(topic_) + " writer");
+      impl_->Problem(std::string("liveliness lost on a ") + sim::TopicName(topic_) + " writer of " +
+                     OriginOf(s.last_publication_handle));
   }
   void on_subscription_matched(fdds::DataReader*,
                                const fdds::SubscriptionMatchedStatus& s) override {
     impl_->matched_writers[static_cast<int>(topic_)].store(s.current_count);
     impl_->cv.notify_all();
     if (s.current_count_change < 0)
-      impl_->Problem(std::string("a ") + sim::TopicName(topic_) + " writer left");
+      impl_->Problem(std::string("a ") + sim::TopicName(topic_) + " writer of " +
+                     OriginOf(s.last_publication_handle) + " left");
   }
 
  private:
@@ -129,15 +160,55 @@ class ConfigListener : public fdds::DataReaderListener {
       {
         std::lock_guard<std::mutex> lock(impl_->mu);
         auto c = ConfigFromIdl(sample);
-        if (!impl_->rx.has_config) {
-          impl_->rx.config = std::move(c);
-          impl_->rx.has_config = true;
-        } else if (c.run_id != impl_->rx.config.run_id) {
-          impl_->rx.foreign_config = c.run_id;
-        }
+        c.origin = OriginOf(info);
+        impl_->rx.configs[c.run_id] = std::move(c);
       }
       impl_->cv.notify_all();
     }
+  }
+
+ private:
+  DdsTransport::Impl* impl_;
+};
+
+class ControlListener : public fdds::DataReaderListener {
+ public:
+  explicit ControlListener(DdsTransport::Impl* impl) : impl_(impl) {}
+  void on_data_available(fdds::DataReader* reader) override {
+    vigil_idl::Control sample;
+    fdds::SampleInfo info;
+    while (reader->take_next_sample(&sample, &info) == RC::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      {
+        std::lock_guard<std::mutex> lock(impl_->mu);
+        auto c = ControlFromIdl(sample);
+        c.origin = OriginOf(info);
+        if (c.origin != impl_->own_origin) impl_->rx.notes.push_back(std::move(c));
+      }
+      impl_->cv.notify_all();
+    }
+  }
+
+ private:
+  DdsTransport::Impl* impl_;
+};
+
+// Participants that leave (a clean exit) or whose lease expires (killed, or paused for longer than
+// the lease): the world drops the member it admitted with that identity, members lose their world.
+class ParticipantListener : public fdds::DomainParticipantListener {
+ public:
+  explicit ParticipantListener(DdsTransport::Impl* impl) : impl_(impl) {}
+  void on_participant_discovery(
+      fdds::DomainParticipant*,
+      eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+    using S = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
+    if (info.status != S::REMOVED_PARTICIPANT && info.status != S::DROPPED_PARTICIPANT) return;
+    {
+      std::lock_guard<std::mutex> lock(impl_->mu);
+      impl_->rx.gone[PrefixText(info.info.m_guid.guidPrefix)] =
+          info.status == S::REMOVED_PARTICIPANT ? "left the domain" : "participant lease expired";
+    }
+    impl_->cv.notify_all();
   }
 
  private:
@@ -202,7 +273,8 @@ struct WriteVisitor {
 
 }  // namespace
 
-DdsTransport::DdsTransport(int domain, const std::string& name, const std::string& profile_file)
+DdsTransport::DdsTransport(int domain, const std::string& name, const std::string& profile_file,
+                           double lease_seconds, int participant_id)
     : impl_(std::make_unique<Impl>()), name_(name) {
   impl_->self = name;
   if (domain < 0 || domain > 232)
@@ -221,7 +293,17 @@ DdsTransport::DdsTransport(int domain, const std::string& name, const std::strin
     throw std::invalid_argument("profile '" + profile_file +
                                 "' has no participant profile 'vigil_participant'");
   qos.name(name);
-  impl_->participant = factory->create_participant(static_cast<fdds::DomainId_t>(domain), qos);
+  if (lease_seconds > 0) {
+    // A paused process must outlive its pause: the lease follows runtime.step_timeout.
+    const auto ns = static_cast<std::int64_t>(lease_seconds * 1e9);
+    qos.wire_protocol().builtin.discovery_config.leaseDuration = eprosima::fastrtps::Duration_t(
+        static_cast<std::int32_t>(ns / 1000000000), static_cast<std::uint32_t>(ns % 1000000000));
+  }
+  if (participant_id >= 0) qos.wire_protocol().participant_id = participant_id;
+  impl_->participant_listener = std::make_unique<ParticipantListener>(impl_.get());
+  impl_->participant =
+      factory->create_participant(static_cast<fdds::DomainId_t>(domain), qos,
+                                  impl_->participant_listener.get(), fdds::StatusMask::none());
   if (impl_->participant == nullptr)
     throw std::runtime_error("cannot create a DDS participant on domain " + std::to_string(domain) +
                              " (check the profile's transports; leftover /dev/shm/fastrtps_* files "
@@ -238,6 +320,38 @@ DdsTransport::DdsTransport(int domain, const std::string& name, const std::strin
   config_type.register_type(impl_->participant);
   impl_->config_topic = impl_->participant->create_topic(
       "vigil/MissionConfig", config_type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+  fdds::TypeSupport control_type(new vigil_idl::ControlPubSubType());
+  control_type.register_type(impl_->participant);
+  impl_->control_topic = impl_->participant->create_topic(
+      "vigil/Control", control_type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+  impl_->own_origin = PrefixText(impl_->participant->guid().guidPrefix);
+}
+
+std::string DdsTransport::Origin() const { return impl_->own_origin; }
+
+void DdsTransport::SetReaderProfile(const std::string& profile) { impl_->reader_profile = profile; }
+
+void DdsTransport::CreateControl(bool write, bool read) {
+  if (write && impl_->control_writer == nullptr) {
+    impl_->control_writer = impl_->publisher->create_datawriter_with_profile(
+        impl_->control_topic, "vigil_control_writer");
+    if (impl_->control_writer == nullptr)
+      throw std::runtime_error("profile lacks 'vigil_control_writer'");
+  }
+  if (read && impl_->control_reader == nullptr) {
+    auto l = std::make_unique<ControlListener>(impl_.get());
+    impl_->control_reader = impl_->subscriber->create_datareader_with_profile(
+        impl_->control_topic, "vigil_control_reader", l.get());
+    if (impl_->control_reader == nullptr)
+      throw std::runtime_error("profile lacks 'vigil_control_reader'");
+    impl_->listeners.push_back(std::move(l));
+  }
+}
+
+void DdsTransport::PublishControl(const ControlNote& note) {
+  if (impl_->control_writer == nullptr) throw std::logic_error("no vigil/Control writer");
+  auto d = ControlToIdl(note);
+  impl_->control_writer->write(&d);
 }
 
 DdsTransport::~DdsTransport() {
@@ -285,9 +399,10 @@ void DdsTransport::CreateEndpoints(const std::vector<sim::Topic>& pubs,
     const int i = static_cast<int>(t);
     if (impl_->readers.count(i)) continue;
     auto l = ListenerOf(impl_.get(), t);
-    impl_->readers[i] = impl_->subscriber->create_datareader_with_profile(impl_->topics[i],
-                                                                          "vigil_reader", l.get());
-    if (impl_->readers[i] == nullptr) throw std::runtime_error("profile lacks 'vigil_reader'");
+    impl_->readers[i] = impl_->subscriber->create_datareader_with_profile(
+        impl_->topics[i], impl_->reader_profile, l.get());
+    if (impl_->readers[i] == nullptr)
+      throw std::runtime_error("profile lacks '" + impl_->reader_profile + "'");
     impl_->listeners.push_back(std::move(l));
   }
 }
@@ -297,15 +412,40 @@ void DdsTransport::Publish(const sim::Envelope& e) {
   if (it == impl_->writers.end())
     throw std::logic_error(std::string("no writer for ") + sim::TopicName(e.topic()));
   std::visit(WriteVisitor{it->second, e}, e.payload);
+  impl_->written[static_cast<int>(e.topic())] = true;
 }
 
 void DdsTransport::Loopback(const sim::Envelope& e) {
   {
     std::lock_guard<std::mutex> lock(impl_->mu);
-    ++impl_->rx.counts[e.step][static_cast<int>(e.topic())];
     impl_->rx.by_step[e.step].push_back(e);
+    impl_->rx.by_step[e.step].back().origin = impl_->own_origin;
   }
   impl_->cv.notify_all();
+}
+
+bool DdsTransport::WaitAcked(double seconds, const std::function<bool(Received&)>& cut) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  bool all = true;
+  for (auto& [t, w] : impl_->writers) {
+    if (t == static_cast<int>(sim::Topic::kStepDone) || !impl_->written[t]) continue;
+    impl_->written[t] = false;
+    for (;;) {  // short slices, so that a lost reader (never acknowledging) cuts the wait
+      if (w->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, 20000000)) ==
+          RC::RETCODE_OK)
+        break;
+      bool stop = std::chrono::steady_clock::now() >= until;
+      if (!stop) {
+        std::lock_guard<std::mutex> lock(impl_->mu);
+        stop = cut(impl_->rx);
+      }
+      if (stop) {
+        all = false;
+        break;
+      }
+    }
+  }
+  return all;
 }
 
 int DdsTransport::MatchedReaders(sim::Topic t) const {

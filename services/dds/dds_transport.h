@@ -24,22 +24,35 @@ inline constexpr std::uint64_t kReadyStep = ~std::uint64_t{0};
 /// Seconds between repeats of the ready announcement while a member waits for Clock{0}.
 inline constexpr double kReadyRepeat = 0.25;
 
+/// A "ready" announcement: which participant (its DDS identity) and when it came.
+struct ReadyNote {
+  std::string origin;  ///< GUID prefix of the announcing participant
+  std::uint64_t order = 0;  ///< arrival order over all announcements (a later one is a newer process)
+};
+
 /// What the transport received, by step. Accessed under the transport's lock (see Wait).
 struct Received {
   std::map<std::uint64_t, std::vector<sim::Envelope>> by_step;
-  std::map<std::uint64_t, sim::TopicCounts> counts;
-  std::set<std::string> ready;        ///< participants that announced ready
-  std::vector<std::string> problems;  ///< liveliness lost / writer unmatched, as text
-  bool has_config = false;
-  RunConfig config;
-  std::string foreign_config;  ///< a second, different run on the domain (its run id)
+  std::map<std::string, ReadyNote> ready;  ///< latest ready announcement per participant name
+  std::uint64_t ready_count = 0;
+  std::vector<std::string> problems;       ///< liveliness / matching changes, as text (logs)
+  std::map<std::string, std::string> gone;  ///< participants (by origin) that left: why
+  std::vector<ControlNote> notes;           ///< vigil/Control samples, in arrival order
+  std::map<std::string, RunConfig> configs;  ///< every MissionConfig seen, by run id
+  std::uint64_t floor = 0;  ///< samples stamped below this step are stale and not kept
 };
 
 class DdsTransport {
  public:
   /// Loads `profile_file` and joins `domain` as `name`. Throws std::runtime_error saying what to
   /// do.
-  DdsTransport(int domain, const std::string& name, const std::string& profile_file);
+  /// `lease_seconds` > 0 overrides the profile's participant lease (how long others keep this
+  /// participant when it is silent, e.g. paused).
+  /// `participant_id` >= 0 fixes the participant id (its ports) instead of the first free one: a
+  /// respawned process must not take the ports of the one that died while the others still keep
+  /// the dead one (until its lease expires, a newcomer on those ports is never discovered).
+  DdsTransport(int domain, const std::string& name, const std::string& profile_file,
+               double lease_seconds = 0.0, int participant_id = -1);
   ~DdsTransport();
   DdsTransport(const DdsTransport&) = delete;
   DdsTransport& operator=(const DdsTransport&) = delete;
@@ -51,7 +64,15 @@ class DdsTransport {
   /// Reader of the transient-local MissionConfig (members) or its writer (the world).
   void SubscribeConfig();
   void PublishConfig(const RunConfig& config, const sim::MissionSpec& spec);
+  /// vigil/Control: a writer (launcher, world) and/or a reader (world, members).
+  void CreateControl(bool write, bool read);
+  void PublishControl(const ControlNote& note);
+  /// This participant's own identity (GUID prefix), as others see it in Envelope::origin.
+  std::string Origin() const;
 
+  /// Profile of the lock-step readers created next ("vigil_reader"; the logger's is
+  /// "vigil_logger_reader": transient-local, so a respawned logger gets what it missed).
+  void SetReaderProfile(const std::string& profile);
   /// Writers for `pubs`, readers for `subs` (Clock and StepDone included as the role needs).
   void CreateEndpoints(const std::vector<sim::Topic>& pubs, const std::vector<sim::Topic>& subs);
   void Publish(const sim::Envelope& e);
@@ -62,6 +83,10 @@ class DdsTransport {
   int MatchedWriters(sim::Topic t) const;
   /// Waits for every writer's samples to be acknowledged (before leaving), at most `seconds`.
   void Flush(double seconds);
+  /// Waits until the lock-step data writers (all but StepDone) had their samples acknowledged by
+  /// every matched reader: at most `seconds`, and no longer once `cut(received)` holds (a reader
+  /// was lost: its acknowledgement never comes). True when all were acknowledged.
+  bool WaitAcked(double seconds, const std::function<bool(Received&)>& cut);
 
   /// Blocks until `ready(received)` is true (returns true), `seconds` pass or `*stop` is set
   /// (returns false). `ready` runs under the lock and may modify the store (take samples).

@@ -4,6 +4,7 @@
 /// family (idl_convert_{clock,agent,sensor,mission}.cc). Lossless both ways: a sample read from DDS
 /// equals the one published, which the DDS/in-process determinism test relies on.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,9 @@ sim::Envelope FromIdl(const vigil_idl::Clock& m);
 sim::Envelope FromIdl(const vigil_idl::StepDone& m);
 // agent family
 vigil_idl::AgentState ToIdl(const sim::Envelope& e, const sim::AgentState& m);
+/// The state's fields alone (the stamp left empty), also carried by Clock.resume.
+vigil_idl::AgentState AgentToIdl(const sim::AgentState& m);
+sim::AgentState AgentFromIdl(const vigil_idl::AgentState& d);
 vigil_idl::AgentCommand ToIdl(const sim::Envelope& e, const sim::AgentCommand& m);
 sim::Envelope FromIdl(const vigil_idl::AgentState& m);
 sim::Envelope FromIdl(const vigil_idl::AgentCommand& m);
@@ -37,16 +41,34 @@ vigil_idl::MissionEvent ToIdl(const sim::Envelope& e, const sim::MissionEvent& m
 sim::Envelope FromIdl(const vigil_idl::WorldState& m);
 sim::Envelope FromIdl(const vigil_idl::MissionEvent& m);
 
+/// MissionConfig.protocol_version of this build (2: Clock.dropped/joined/resume, vigil/Control).
+inline constexpr std::uint32_t kProtocolVersion = 2;
+
 /// The run's configuration as the world announces it (MissionConfig topic).
 struct RunConfig {
+  std::uint32_t protocol_version = kProtocolVersion;
+  /// "<wall ns, 19 digits>-<host>-<pid>": run ids of two worlds compare as their start times.
   std::string run_id;
   std::string scenario_json;
   std::string variant;
   std::string mission;
   double mission_time = 0.0;  ///< steps * step, as the world runs it
   std::vector<std::string> participants;
+  std::string origin;  ///< GUID prefix of the world that announced it (set on receipt)
 };
 vigil_idl::MissionConfig ConfigToIdl(const RunConfig& c, const sim::MissionSpec& spec);
 RunConfig ConfigFromIdl(const vigil_idl::MissionConfig& m);
+
+/// What `vigil launch` tells the world about a process (vigil/Control).
+struct ControlNote {
+  std::string run_id;
+  std::string participant;
+  std::string event;  ///< "died" (launcher -> world), "lost" (world -> members)
+  std::string detail;
+  std::string origin;  ///< GUID prefix of the writer (set on receipt)
+  std::int64_t wall_ns = 0;  ///< when it happened (a kill: when it was sent); 0 = at publication
+};
+vigil_idl::Control ControlToIdl(const ControlNote& c);
+ControlNote ControlFromIdl(const vigil_idl::Control& d);
 
 }  // namespace vigil::ddsbus

@@ -3,8 +3,13 @@
 namespace vigil::ddsbus {
 
 vigil_idl::AgentState ToIdl(const sim::Envelope& e, const sim::AgentState& m) {
-  vigil_idl::AgentState d;
+  vigil_idl::AgentState d = AgentToIdl(m);
   StampToIdl(e, &d.stamp());
+  return d;
+}
+
+vigil_idl::AgentState AgentToIdl(const sim::AgentState& m) {
+  vigil_idl::AgentState d;
   d.agent(m.agent);
   d.x(m.x);
   d.y(m.y);
@@ -33,7 +38,12 @@ vigil_idl::AgentCommand ToIdl(const sim::Envelope& e, const sim::AgentCommand& m
 sim::Envelope FromIdl(const vigil_idl::AgentState& d) {
   sim::Envelope e;
   StampFromIdl(d.stamp(), &e);
-  e.payload = sim::AgentState{d.agent(),
+  e.payload = AgentFromIdl(d);
+  return e;
+}
+
+sim::AgentState AgentFromIdl(const vigil_idl::AgentState& d) {
+  return sim::AgentState{d.agent(),
                               d.x(),
                               d.y(),
                               d.fuel(),
@@ -46,7 +56,6 @@ sim::Envelope FromIdl(const vigil_idl::AgentState& d) {
                               d.fuel_used(),
                               d.distance(),
                               d.command_latency_ns()};
-  return e;
 }
 
 sim::Envelope FromIdl(const vigil_idl::AgentCommand& d) {

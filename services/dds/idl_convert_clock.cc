@@ -38,6 +38,11 @@ vigil_idl::Clock ToIdl(const sim::Envelope& e, const sim::Clock& m) {
   d.free_running(m.free_running);
   d.end_reason(m.end_reason);
   d.expected(CountsToIdl(m.expected));
+  d.dropped(m.dropped);
+  d.joined(m.joined);
+  std::vector<vigil_idl::AgentState> resume;
+  for (const auto& s : m.resume) resume.push_back(AgentToIdl(s));
+  d.resume(resume);
   return d;
 }
 
@@ -53,8 +58,12 @@ vigil_idl::StepDone ToIdl(const sim::Envelope& e, const sim::StepDone& m) {
 sim::Envelope FromIdl(const vigil_idl::Clock& d) {
   sim::Envelope e;
   StampFromIdl(d.stamp(), &e);
-  e.payload = sim::Clock{d.step(),         d.time(),       d.final(),
-                         d.free_running(), d.end_reason(), CountsFromIdl(d.expected())};
+  sim::Clock c{d.step(),         d.time(),       d.final(),
+               d.free_running(), d.end_reason(), CountsFromIdl(d.expected())};
+  c.dropped = d.dropped();
+  c.joined = d.joined();
+  for (const auto& s : d.resume()) c.resume.push_back(AgentFromIdl(s));
+  e.payload = std::move(c);
   return e;
 }
 

@@ -46,6 +46,7 @@ sim::Envelope FromIdl(const vigil_idl::MissionEvent& d) {
 
 vigil_idl::MissionConfig ConfigToIdl(const RunConfig& c, const sim::MissionSpec& spec) {
   vigil_idl::MissionConfig d;
+  d.protocol_version(kProtocolVersion);
   d.run_id(c.run_id);
   d.scenario_json(c.scenario_json);
   d.variant(c.variant);
@@ -73,6 +74,7 @@ vigil_idl::MissionConfig ConfigToIdl(const RunConfig& c, const sim::MissionSpec&
 
 RunConfig ConfigFromIdl(const vigil_idl::MissionConfig& d) {
   RunConfig c;
+  c.protocol_version = d.protocol_version();
   c.run_id = d.run_id();
   c.scenario_json = d.scenario_json();
   c.variant = d.variant();
@@ -80,6 +82,20 @@ RunConfig ConfigFromIdl(const vigil_idl::MissionConfig& d) {
   c.mission_time = static_cast<double>(d.steps()) * d.step();
   c.participants = d.participants();
   return c;
+}
+
+vigil_idl::Control ControlToIdl(const ControlNote& c) {
+  vigil_idl::Control d;
+  d.run_id(c.run_id);
+  d.participant(c.participant);
+  d.event(c.event);
+  d.detail(c.detail);
+  d.wall_ns(c.wall_ns != 0 ? c.wall_ns : sim::WallNanos());
+  return d;
+}
+
+ControlNote ControlFromIdl(const vigil_idl::Control& d) {
+  return {d.run_id(), d.participant(), d.event(), d.detail(), "", d.wall_ns()};
 }
 
 }  // namespace vigil::ddsbus

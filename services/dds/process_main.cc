@@ -12,25 +12,28 @@ namespace {
 
 void Usage(sim::Role role) {
   std::cerr << "usage: vigil-" << sim::RoleName(role)
-            << " [--domain N] [--profile FILE] [--discovery-timeout S]";
+            << " [--domain N] [--profile FILE] [--discovery-timeout S] [--run-id ID] [--lease S]"
+               " [--participant-id N]";
   switch (role) {
     case sim::Role::kWorld:
-      std::cerr
-          << " --scenario FILE [--variant central|decentralized] [--mission-time T] [--rate HZ]";
+      std::cerr << " --scenario FILE [--variant central|decentralized] [--mission-time T] [--rate HZ]"
+                   " [--fault STEP:PARTICIPANT:KIND[:SECONDS] ...]";
       break;
     case sim::Role::kSensor:
-      std::cerr << " --ids ID[,ID...]";
+      std::cerr << " --ids ID[,ID...] [--join 1]";
       break;
     case sim::Role::kAgent:
-      std::cerr << " --id ID";
+      std::cerr << " --id ID [--join 1]";
       break;
     case sim::Role::kLogger:
-      std::cerr << " --out RUN.vrec";
+      std::cerr << " --out RUN.vrec [--resume 1]";
       break;
     case sim::Role::kPlanner:
       break;
   }
-  std::cerr << "\n(one participant of a vigil process set; `vigil launch` starts them all)\n";
+  std::cerr << "\n(one participant of a vigil process set; `vigil launch` starts them all;\n"
+               " --join 1: take up a place in a running set; --resume 1: a respawned logger\n"
+               " appends to RUN.vrec what its predecessor missed)\n";
 }
 
 bool Number(const std::string& text, double* out) {
@@ -75,6 +78,18 @@ int ProcessMain(int argc, char** argv, sim::Role role) {
       ok = Number(v, &o.rate_hz);
     else if (flag == "--out" && role == sim::Role::kLogger)
       o.out = v;
+    else if (flag == "--run-id")
+      o.run_id = v;
+    else if (flag == "--participant-id")
+      ok = Number(v, &x) && x >= 0 && x < 64, o.participant_id = static_cast<int>(x);
+    else if (flag == "--lease")
+      ok = Number(v, &o.lease) && o.lease >= 0;
+    else if (flag == "--fault" && role == sim::Role::kWorld)
+      o.faults.push_back(v);
+    else if (flag == "--join" && (role == sim::Role::kAgent || role == sim::Role::kSensor))
+      o.join = v == "1" || v == "true";
+    else if (flag == "--resume" && role == sim::Role::kLogger)
+      o.resume = v == "1" || v == "true";
     else if ((flag == "--id" && role == sim::Role::kAgent) ||
              (flag == "--ids" && role == sim::Role::kSensor)) {
       std::stringstream ss(v);

@@ -75,6 +75,32 @@ RecordingWriter::RecordingWriter(const std::string& path, const pb::RecordingHea
   FlushBuffer();
 }
 
+std::unique_ptr<RecordingWriter> RecordingWriter::Resume(const std::string& path,
+                                                         std::uint64_t* first_missing) {
+  const Recording rec = ReadRecording(path);
+  if (rec.has_end)
+    throw std::runtime_error(path + ": the run recorded in it has ended; nothing to resume");
+  std::uint64_t keep = rec.torn ? rec.torn_at : rec.bytes;
+  *first_missing = 0;
+  if (!rec.records.empty()) {
+    const std::uint64_t last = rec.records.back().step();
+    *first_missing = last + 1;
+    if (rec.torn) {  // the last step may be cut short: drop it whole, it is recorded again
+      *first_missing = last;
+      for (std::size_t i = rec.records.size(); i-- > 0 && rec.records[i].step() == last;)
+        keep = rec.offsets[i];
+    }
+  }
+  std::unique_ptr<RecordingWriter> w(new RecordingWriter());
+  w->path_ = path;
+  w->fd_ = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
+  if (w->fd_ < 0 || ::ftruncate(w->fd_, static_cast<off_t>(keep)) != 0 ||
+      ::lseek(w->fd_, 0, SEEK_END) < 0)
+    throw std::runtime_error(path + ": cannot reopen the recording: " + std::strerror(errno));
+  for (const auto& r : rec.records) w->records_ += r.step() < *first_missing;
+  return w;
+}
+
 RecordingWriter::~RecordingWriter() {
   FlushBuffer();
   if (fd_ >= 0) ::close(fd_);
@@ -166,6 +192,7 @@ Recording ParseRecording(const std::string& data, const std::string& path) {
       continue;
     }
     rec.records.push_back(std::move(r));
+    rec.offsets.push_back(at);
   }
   return rec;
 }

@@ -8,6 +8,7 @@
 /// torn tail starts.
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,12 @@ class RecordingWriter : public sim::RecordSink {
  public:
   /// Creates (truncates) `path` and writes the header; throws std::runtime_error naming the path.
   RecordingWriter(const std::string& path, const pb::RecordingHeader& header);
+  /// Reopens the recording a killed logger left, to go on with it (a respawned logger): cuts it
+  /// after its last complete step and returns a writer appending there; `*first_missing` = the
+  /// first step whose samples are not on disk. Throws when the file is not a recording or the
+  /// run already ended in it.
+  static std::unique_ptr<RecordingWriter> Resume(const std::string& path,
+                                                 std::uint64_t* first_missing);
   ~RecordingWriter() override;
   RecordingWriter(const RecordingWriter&) = delete;
   RecordingWriter& operator=(const RecordingWriter&) = delete;
@@ -42,6 +49,7 @@ class RecordingWriter : public sim::RecordSink {
   bool finished() const { return finished_; }
 
  private:
+  RecordingWriter() = default;
   void Append(const google::protobuf::Message& m);
   void FlushBuffer();
   std::string path_;
@@ -54,6 +62,7 @@ class RecordingWriter : public sim::RecordSink {
 struct Recording {
   pb::RecordingHeader header;
   std::vector<pb::Record> records;  ///< samples (the end record excluded)
+  std::vector<std::uint64_t> offsets;  ///< byte offset of each of `records` in the file
   bool has_end = false;             ///< the run ended cleanly and the logger wrote its end record
   pb::RecordingEnd end;
   bool torn = false;          ///< the file ends inside a record

@@ -21,14 +21,16 @@ AgentComponent::AgentComponent(const MissionSpec& spec, const Mission& mission, 
   s_.fuel = me_.fuel_capacity > 0 ? me_.initial_fuel : 0.0;
   s_.at = me_.start_node;
   s_.needs_command = true;
-  if (spec.runtime.variant == Variant::kDecentralized) {
+  deciding_ = spec.runtime.variant == Variant::kDecentralized;
+  if (deciding_ || mission.SupportsDecentralized()) {
     coordinator_ = mission.MakeCoordinator(spec);
     tracker_ = std::make_unique<KnowledgeTracker>(spec);
   }
 }
 
 std::vector<Topic> AgentComponent::Subscriptions() const {
-  if (coordinator_) return {Topic::kAgentState};
+  if (deciding_) return {Topic::kAgentState};
+  if (coordinator_) return {Topic::kAgentCommand, Topic::kAgentState};
   return {Topic::kAgentCommand};
 }
 
@@ -89,11 +91,19 @@ bool AgentComponent::Advance(double t0, double dt) {
 
 void AgentComponent::Step(const StepContext& ctx, std::span<const Envelope> inbox, Outbox& out) {
   if (ctx.final) return;
+  for (const auto& r : ctx.resume)
+    if (r.agent == me_.id) s_ = r;  // a restart takes up where the world last saw this agent
+  if (coordinator_ &&
+      std::find(ctx.dropped.begin(), ctx.dropped.end(), "planner") != ctx.dropped.end())
+    deciding_ = true;  // failover: the same Coordinator, on the same knowledge, from this step
   const bool reached = ctx.step > 0 && Advance(ctx.time - ctx.dt, ctx.dt);
-  if (coordinator_) {
+  if (tracker_) {
+    tracker_->Membership(ctx);
     tracker_->Absorb(ctx.time, inbox);
+    coordinator_->Observe(tracker_->knowledge());
+  }
+  if (deciding_) {
     const Knowledge& k = tracker_->knowledge();
-    coordinator_->Observe(k);
     const auto mine = k.agents.find(me_.id);
     if (mine != k.agents.end() && mine->second.needs_command && s_.needs_command) {
       for (const auto& c : coordinator_->Decide(k, k.Waiting()))

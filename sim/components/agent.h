@@ -3,7 +3,9 @@
 /// A mobile agent: straight lines at constant speed, fuel burnt at f_c in flight and while waiting
 /// away from the base, refuelled to capacity on reaching the base (3.40). On reaching a stationary
 /// agent it queries it. It executes AgentCommands (central variant) or, in the decentralized
-/// variant, runs the mission's Coordinator itself on what its teammates announced.
+/// variant, runs the mission's Coordinator itself on what its teammates announced. In the central
+/// variant it keeps the same knowledge all along (where the mission can decide without a
+/// planner), so that when the planner is lost it fails over to deciding for itself at once.
 
 #include <memory>
 #include <optional>
@@ -28,8 +30,9 @@ class AgentComponent : public Component {
   const MissionSpec& spec_;
   const MobileSpec& me_;
   AgentState s_;
-  std::unique_ptr<Coordinator> coordinator_;   // decentralized only
-  std::unique_ptr<KnowledgeTracker> tracker_;  // decentralized only
+  std::unique_ptr<Coordinator> coordinator_;   // where the mission supports decentralized
+  std::unique_ptr<KnowledgeTracker> tracker_;  // idem
+  bool deciding_ = false;  ///< decides for itself (decentralized, or after the planner's loss)
 };
 
 }  // namespace vigil::sim

@@ -7,6 +7,8 @@ PlannerComponent::PlannerComponent(const MissionSpec& spec, const Mission& missi
 
 void PlannerComponent::Step(const StepContext& ctx, std::span<const Envelope> inbox, Outbox& out) {
   if (ctx.final) return;
+  tracker_.Membership(ctx);
+  for (const auto& id : tracker_.knowledge().lost) commanded_at_.erase(id);
   tracker_.Absorb(ctx.time, inbox);
   // A command sent in the previous step is not yet in the states we hold: skip those agents.
   // Their claim is the command's destination, which their states do not show yet.

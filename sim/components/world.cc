@@ -1,17 +1,38 @@
 #include "sim/components/world.h"
 
+#include "sim/lockstep.h"
+
 namespace vigil::sim {
 
 WorldComponent::WorldComponent(const MissionSpec& spec, const Mission& mission)
     : spec_(spec),
+      mission_(mission),
       truth_(mission.MakeGroundTruth(spec)),
       last_present_(spec.stationary.size(), 0.0),
       missed_(spec.stationary.size(), false) {
   for (const auto& m : spec.mobile) last_arrival_[m.id] = {m.start_node, 0.0};
 }
 
+void WorldComponent::Membership(const StepContext& ctx, Outbox& out) const {
+  auto event = [&](EventKind kind, const std::string& name, const std::string& text) {
+    const auto id = AgentIdOf(name);
+    out.Publish(MissionEvent{kind, id ? *id : 0, kNoNode, ctx.time, 0.0, 0.0, text});
+  };
+  for (const auto& n : ctx.dropped) {
+    event(EventKind::kParticipantLost, n, n);
+    if (n == "planner" && spec_.runtime.variant == Variant::kCentral)
+      event(EventKind::kVariantChanged, n,
+            mission_.SupportsDecentralized()
+                ? "decentralized: planner lost, the agents decide for themselves"
+                : "none: planner lost and the " + mission_.Name() +
+                      " mission has no decentralized variant; the agents hold");
+  }
+  for (const auto& n : ctx.joined) event(EventKind::kParticipantJoined, n, n);
+}
+
 void WorldComponent::Step(const StepContext& ctx, std::span<const Envelope> inbox, Outbox& out) {
   if (ctx.final) return;
+  Membership(ctx, out);
   double obs_time = 0.0;
   for (const auto& e : inbox) {
     const auto* s = std::get_if<AgentState>(&e.payload);

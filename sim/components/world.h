@@ -22,7 +22,11 @@ class WorldComponent : public Component {
   void Step(const StepContext& ctx, std::span<const Envelope> inbox, Outbox& out) override;
 
  private:
+  /// MissionEvents of the step's membership changes (losses, joins, the planner's failover).
+  void Membership(const StepContext& ctx, Outbox& out) const;
+
   const MissionSpec& spec_;
+  const Mission& mission_;
   std::unique_ptr<GroundTruth> truth_;
   std::vector<double> last_present_;
   std::vector<bool> missed_;

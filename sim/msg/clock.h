@@ -11,6 +11,9 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <vector>
+
+#include "sim/msg/agent.h"
 
 namespace vigil::sim {
 
@@ -39,7 +42,14 @@ struct Clock {
   bool final = false;         ///< no step follows: consume the last inbox and stop
   bool free_running = false;  ///< paced by wall clock: nobody waits for `expected` (not filled)
   std::string end_reason;     ///< when final: "completed", "interrupted", "participant lost: ..."
-  TopicCounts expected{};     ///< samples of each topic stamped step - 1 (all sources)
+  TopicCounts expected{};     ///< samples of each topic stamped step - 1 (members kept only)
+  /// Members lost during step - 1 (sorted): every reader drops their samples stamped step - 1,
+  /// and they are members no more. The one loss rule of docs/runtime.md, "Membership".
+  std::vector<std::string> dropped;
+  /// Members that take part from this step on (sorted); they consume nothing of step - 1.
+  std::vector<std::string> joined;
+  /// For each joining agent, its state as the world last saw it (it resumes from there).
+  std::vector<AgentState> resume;
 
   bool operator==(const Clock&) const = default;
 };

@@ -25,7 +25,11 @@ enum class EventKind : std::uint8_t {
   kDeadlineMissed = 2,  ///< node's slack went below 0 at `time`
   kOutOfFuel = 3,       ///< agent ran dry in flight
   kMission = 4,         ///< mission-defined (text says what)
+  kParticipantLost = 5,    ///< text = the participant; its samples of the previous step dropped
+  kParticipantJoined = 6,  ///< text = the participant; it takes part from this step on
+  kVariantChanged = 7,     ///< text = the variant now flown and why ("decentralized: planner lost")
 };
+inline constexpr EventKind kLastEventKind = EventKind::kVariantChanged;
 
 /// Texts of the pursuit mission's kMission events (the world writes them, the planner and the run
 /// metrics read them): value = the intruder's number, node = where (0 = the base).

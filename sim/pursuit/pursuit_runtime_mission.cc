@@ -149,7 +149,9 @@ std::vector<AgentCommand> PursuitRuntimeCoordinator::Decide(
   for (const auto& m : spec_.mobile) {
     pursuit::AgentState a{p.roads.base(), k.time, false, 0.0};
     const auto it = k.agents.find(m.id);
-    if (it != k.agents.end()) {
+    if (k.lost.count(m.id)) {
+      a.arrival = std::numeric_limits<double>::infinity();  // lost: the team plans without it
+    } else if (it != k.agents.end()) {
       const AgentState& s = it->second;
       a.fuel = s.fuel;
       if (const auto l = loiters_.find(m.id); l != loiters_.end()) {

@@ -45,6 +45,8 @@ class PursuitRuntimeMission : public Mission {
   /// Needs the scenario's `pursuit` section, the central variant, and the same stationary agents
   /// as the problem.
   Validation Validate(const MissionSpec& spec) const override;
+  /// Central only for now: agents that lose the planner hold their positions.
+  bool SupportsDecentralized() const override { return false; }
 };
 
 /// The authority and planner on the runtime's knowledge (exposed for tests).

@@ -1,6 +1,7 @@
 // DDS process sets started by `vigil launch` (each test on its own domain id, so they can run side
 // by side): the full set in both variants checked on its recording, the recording equal to the
-// in-process one, a clean stop on SIGINT, a dead participant detected, and start-up failures named.
+// in-process one, a clean stop on SIGINT, and start-up failures named (losses, faults and rejoins:
+// resilience_test.cc).
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -15,48 +16,14 @@
 #include <nlohmann/json.hpp>
 
 #include "services/io/recording.h"
+#include "tests/dds/set_support.h"
 #include "tests/support/test_support.h"
 #include "tools/common/run_summary.h"
 
 namespace vigil {
 namespace {
 
-const std::string kScenario = "sim/scenarios/visitation-team.json";
-
-std::string Profile() { return test::SourcePath("deploy/profiles/vigil.xml"); }
-
-// A set whose start-up never reaches step 0 is started once more, and the retry is printed. The
-// two start-up races that used to cause this (a lock-order deadlock and a lost ready announcement,
-// docs/runtime.md) are fixed; the retry stays as a guard for a loaded CI machine.
-bool StartupFailed(const std::string& launch_err) {
-  return launch_err.find("before step 0") != std::string::npos;
-}
-
-test::CommandResult Launch(const test::ScratchDir& dir, int domain, const std::string& variant,
-                           const std::string& mission_time,
-                           const std::string& scenario = kScenario) {
-  const std::vector<std::string> args{"launch",
-                                      test::SourcePath(scenario),
-                                      "--variant",
-                                      variant,
-                                      "--domain",
-                                      std::to_string(domain),
-                                      "--mission-time",
-                                      mission_time,
-                                      "--discovery-timeout",
-                                      "90",
-                                      "--out",
-                                      dir.path(),
-                                      "--profile",
-                                      Profile()};
-  auto r = test::RunVigil(args);
-  if (r.exit_code != 0 && StartupFailed(r.err)) {
-    std::cerr << "start-up of the set on domain " << domain << " failed; retrying once:\n"
-              << r.err << "\n";
-    r = test::RunVigil(args);
-  }
-  return r;
-}
+using namespace test;  // tests/dds/set_support.h
 
 class ProcessSetTest : public ::testing::TestWithParam<std::pair<std::string, int>> {};
 
@@ -123,80 +90,15 @@ TEST(PursuitOverDds, TheProcessSetFliesThePursuitMissionAsOneProcessWould) {
   EXPECT_EQ(diff.exit_code, 0) << diff.out;
 }
 
-// Starts `vigil launch` in the background; returns its pid.
-int LaunchInBackground(const test::ScratchDir& dir, int domain) {
-  const auto r = test::RunShell(
-      std::string(VIGIL_CLI) + " launch " + test::SourcePath(kScenario) + " --domain " +
-      std::to_string(domain) + " --mission-time 100000 --discovery-timeout 90 --out " + dir.path() +
-      " --profile " + Profile() + " > " + dir.File("launch.out") + " 2> " + dir.File("launch.err") +
-      " & echo $!");
-  return std::stoi(r.out);
-}
-
-// Waits until the recording holds more than `records` records (the set is running). The bound
-// exceeds launch's --discovery-timeout (90 s), so a slow discovery fails in launch, not here.
-bool WaitForRecords(const test::ScratchDir& dir, std::size_t records) {
-  for (int i = 0; i < 1200; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    try {
-      if (std::filesystem::exists(dir.File("run.vrec")) &&
-          io::ReadRecording(dir.File("run.vrec")).records.size() > records)
-        return true;
-    } catch (const std::exception&) {
-    }
-  }
-  return false;
-}
-
-bool Alive(int pid) { return kill(pid, 0) == 0; }
-
-// What launch and every process said, for the failure message of a set that did not run.
-std::string SetLogs(const test::ScratchDir& dir) {
-  return test::ReadTextFile(dir.File("launch.err")) +
-         test::RunShell("tail -n 5 " + dir.path() + "/logs/* 2>&1").out;
-}
-
-int WaitExit(int pid) {
-  for (int i = 0; i < 600 && Alive(pid); ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  return Alive(pid) ? -1 : 0;
-}
-
-// Launches a long set in the background and waits until it runs (one retry on a failed
-// start-up, as Launch does); returns the launcher's pid, or -1 when the set never ran.
-int StartRunning(const test::ScratchDir& dir, int domain) {
-  int launcher = LaunchInBackground(dir, domain);
-  if (WaitForRecords(dir, 500)) return launcher;
-  if (!StartupFailed(test::ReadTextFile(dir.File("launch.err")))) return -1;
-  WaitExit(launcher);
-  launcher = LaunchInBackground(dir, domain);
-  return WaitForRecords(dir, 500) ? launcher : -1;
-}
-
-std::vector<int> ChildPids(const test::ScratchDir& dir, const std::string& only = "") {
-  std::vector<int> pids;
-  const auto j = nlohmann::json::parse(test::ReadTextFile(dir.File("processes.json")));
-  for (const auto& p : j["processes"])
-    if (only.empty() || p["name"] == only) pids.push_back(p["pid"].get<int>());
-  return pids;
-}
-
-std::set<std::string> ShmEntries() {
-  std::set<std::string> s;
-  for (const auto& e : std::filesystem::directory_iterator("/dev/shm"))
-    if (e.path().filename().string().find("fastrtps") != std::string::npos)
-      s.insert(e.path().filename().string());
-  return s;
-}
-
 TEST(ProcessSetStop, SigintStopsEveryProcessAndClosesTheRecording) {
   test::ScratchDir dir("dds-sigint");
   const auto shm_before = ShmEntries();
   const int launcher = StartRunning(dir, 123);
   ASSERT_NE(launcher, -1) << SetLogs(dir);
   const auto children = ChildPids(dir);
-  ASSERT_EQ(kill(launcher, SIGINT), 0);
+  ASSERT_EQ(kill(LauncherPid(dir), SIGINT), 0);
   ASSERT_EQ(WaitExit(launcher), 0) << "vigil launch did not stop";
+  EXPECT_EQ(LaunchExitCode(dir), 130);
   for (int pid : children) EXPECT_FALSE(Alive(pid)) << "process " << pid << " left behind";
   const auto rec = io::ReadRecording(dir.File("run.vrec"));
   EXPECT_TRUE(rec.has_end);
@@ -215,33 +117,15 @@ TEST(ProcessSetStop, SigintStopsEveryProcessAndClosesTheRecording) {
   }
 }
 
-TEST(ProcessSetStop, ADeadParticipantEndsTheRunWithAClearErrorAndAnIntactRecording) {
-  test::ScratchDir dir("dds-dead");
-  const int launcher = StartRunning(dir, 124);
-  ASSERT_NE(launcher, -1) << SetLogs(dir);
-  const auto agent = ChildPids(dir, "agent/2");
-  ASSERT_EQ(agent.size(), 1u);
-  ASSERT_EQ(kill(agent[0], SIGKILL), 0);
-  ASSERT_EQ(WaitExit(launcher), 0) << "the run hung after a participant died";
-  const auto err = test::ReadTextFile(dir.File("launch.err"));
-  EXPECT_NE(err.find("agent/2"), std::string::npos) << err;
-  EXPECT_NE(err.find("participant lost"), std::string::npos) << err;
-  const auto rec = io::ReadRecording(dir.File("run.vrec"));
-  EXPECT_FALSE(rec.torn);
-  ASSERT_TRUE(rec.has_end) << "the logger closes the recording after the world's final clock";
-  EXPECT_NE(rec.end.reason().find("participant lost: agent/2"), std::string::npos)
-      << rec.end.reason();
-}
-
-TEST(ProcessSetStart, AMissingProfileFailsNamingTheProcess) {
+TEST(ProcessSetStart, AMissingProfileIsRefusedBeforeAnyProcessStarts) {
   test::ScratchDir dir("dds-noprofile");
   const auto r =
       test::RunVigil({"launch", test::SourcePath(kScenario), "--domain", "125", "--mission-time",
                       "5", "--out", dir.path(), "--profile", dir.File("missing.xml")});
-  EXPECT_NE(r.exit_code, 0);
-  EXPECT_NE(r.err.find("failed"), std::string::npos) << r.err;
+  EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("profile"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("process "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("missing.xml"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.File("processes.json"))) << "no process was started";
 }
 
 TEST(ProcessSetStart, ABadScenarioIsRefusedNamingTheField) {

@@ -1,6 +1,9 @@
 // `vigil launch SCENARIO`: starts the whole DDS process set of a run (world, sensors, agents,
 // planner, logger) on its own domain, waits for it to finish, stops every process cleanly and
 // prints the summary. DIR/run.vrec, DIR/manifest.json, DIR/processes.json, DIR/logs/NAME.log.
+// It also keeps the set going: it tells the world at once when a process dies (vigil/Control),
+// applies the fault schedule to the real processes (SIGKILL, SIGSTOP/SIGCONT, a fresh process),
+// respawns the dead with --respawn, and removes what killed processes left in /dev/shm.
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -15,15 +18,19 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <set>
 #include <thread>
 
 #include "services/convert/runtime_convert.h"
+#include "services/dds/dds_transport.h"
 #include "services/io/input_error.h"
+#include "sim/lockstep.h"
 #include "sim/process_plan.h"
 #include "tools/common/cli.h"
 #include "tools/common/output.h"
 #include "tools/common/run_summary.h"
 #include "tools/vigil/command.h"
+#include "tools/vigil/shm_cleanup.h"
 
 namespace vigil::cmd {
 namespace {
@@ -39,11 +46,17 @@ std::string ExeDir() {
 
 struct Child {
   std::string name;
+  sim::Role role = sim::Role::kWorld;
   std::vector<std::string> argv;
   pid_t pid = -1;
   bool running = false;
   int status = 0;  // waitpid status once exited
   std::string log;
+  bool expected_exit = false;  // killed by a scheduled crash, or dropped by the world
+  int restarts = 0;
+  bool stopped = false;             // SIGSTOPped by a pause fault
+  std::int64_t killed_wall_ns = 0;  // when a scheduled crash's SIGKILL was sent
+  std::chrono::steady_clock::time_point resume_at{};
 };
 
 std::string CommandLine(const std::vector<std::string>& argv) {
@@ -69,12 +82,13 @@ bool Failed(const Child& c) {
   return !c.running && c.pid > 0 && !(WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0);
 }
 
-void Spawn(Child& c) {
+void Spawn(Child& c, bool append_log = false) {
   const pid_t pid = fork();
   if (pid < 0) throw std::runtime_error("fork failed");
   if (pid == 0) {
     setpgid(0, 0);  // the terminal's Ctrl-C reaches `vigil launch` only; it stops the set in order
-    const int fd = ::open(c.log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int fd =
+        ::open(c.log.c_str(), O_WRONLY | O_CREAT | (append_log ? O_APPEND : O_TRUNC), 0644);
     if (fd >= 0) dup2(fd, 1), dup2(fd, 2);
     std::vector<char*> argv;
     for (auto& a : c.argv) argv.push_back(a.data());
@@ -87,13 +101,32 @@ void Spawn(Child& c) {
   }
   c.pid = pid;
   c.running = true;
+  c.expected_exit = false;
+  c.stopped = false;
+}
+
+// The command line of a process that takes up its place in a running set.
+std::vector<std::string> RejoinArgv(const Child& c) {
+  auto argv = c.argv;
+  if (c.role == sim::Role::kLogger) argv.insert(argv.end(), {"--resume", "1"});
+  if (c.role == sim::Role::kAgent || c.role == sim::Role::kSensor)
+    argv.insert(argv.end(), {"--join", "1"});
+  return argv;
+}
+
+std::string NewRunId() {
+  char host[64] = {0};
+  gethostname(host, sizeof host - 1);
+  std::string ns = std::to_string(sim::WallNanos());
+  ns.insert(0, ns.size() < 19 ? 19 - ns.size() : 0, '0');
+  return ns + "-" + host + "-" + std::to_string(getpid());
 }
 
 int Launch(const std::vector<std::string>& args) {
   cli::ArgParser p("vigil launch",
                    "run a mission as a DDS process set (one process per participant)");
-  std::string scenario, variant, out_dir = "out/launch", profile, json_path, external;
-  int domain = 17;
+  std::string scenario, variant, out_dir = "out/launch", profile, json_path, external, faults;
+  int domain = 17, respawn = 0;
   double rate = 0, mission_time = 0, discovery_timeout = 30;
   p.Positional("SCENARIO", "scenario file (JSON)", &scenario);
   p.Option("variant", "central | decentralized (default: the scenario's)", &variant);
@@ -111,20 +144,34 @@ int Launch(const std::vector<std::string>& args) {
   p.Option("external",
            "a participant you start yourself (e.g. agent/2: tools/external_agent_example)",
            &external);
+  p.Option("fault",
+           "faults added to runtime.faults, comma-separated STEP:PARTICIPANT:KIND[:SECONDS] "
+           "(KIND crash, restart, start, pause; e.g. 200:agent/2:crash,350:agent/2:restart)",
+           &faults);
+  p.Option("respawn", "restart a process that died, at most N times each (0 = never)", &respawn);
   p.Parse(args);
   if (domain < 0 || domain > 232) throw cli::UsageError("--domain: expected 0..232");
+  if (respawn < 0) throw cli::UsageError("--respawn: expected a count >= 0");
   sim::MissionSpec spec = convert::LoadMissionSpec(scenario);
   if (!variant.empty()) sim::ParseVariant(variant, &spec.runtime.variant);
   if (mission_time > 0) spec.runtime.mission_time = mission_time;
-  if (auto e = spec.Validate()) throw io::InputError("--mission-time", *e);
+  std::string why;
+  if (!sim::AddFaults(faults, &spec, &why)) throw cli::UsageError("--fault: " + why);
+  if (auto e = spec.Validate()) throw io::InputError("--mission-time/--fault", *e);
   const std::string bin = ExeDir() + "/../services/bin";
   if (profile.empty()) profile = bin + "/vigil.xml";
   runsum::MakeDirs(out_dir + "/logs");
   const std::string vrec = out_dir + "/run.vrec";
   std::filesystem::remove(vrec);
+  const std::string run_id = NewRunId();
+  // A pause shorter than the step timeout is survived: nobody may drop a silent process sooner.
+  const std::string lease = PrintNumber(spec.runtime.step_timeout + 2);
 
   std::vector<Child> children;
   bool external_found = external.empty();
+  std::set<std::string> late;  // absent until a "start" fault
+  for (const auto& f : spec.runtime.faults)
+    if (f.kind == sim::FaultKind::kStart) late.insert(f.participant);
   for (const auto& proc : sim::PlanProcesses(spec)) {
     if (proc.name == external) {
       external_found = true;
@@ -132,13 +179,18 @@ int Launch(const std::vector<std::string>& args) {
     }
     Child c;
     c.name = proc.name;
+    c.role = proc.role;
     c.argv = {bin + "/vigil-" + sim::RoleName(proc.role),
               "--domain",
               std::to_string(domain),
               "--profile",
               profile,
               "--discovery-timeout",
-              std::to_string(discovery_timeout)};
+              std::to_string(discovery_timeout),
+              "--run-id",
+              run_id,
+              "--lease",
+              lease};
     std::string ids;
     for (auto id : proc.ids) ids += (ids.empty() ? "" : ",") + std::to_string(id);
     switch (proc.role) {
@@ -148,6 +200,7 @@ int Launch(const std::vector<std::string>& args) {
         if (mission_time > 0)
           c.argv.insert(c.argv.end(), {"--mission-time", std::to_string(mission_time)});
         if (rate > 0) c.argv.insert(c.argv.end(), {"--rate", std::to_string(rate)});
+        if (!faults.empty()) c.argv.insert(c.argv.end(), {"--fault", faults});
         break;
       case sim::Role::kSensor:
         c.argv.insert(c.argv.end(), {"--ids", ids});
@@ -174,33 +227,160 @@ int Launch(const std::vector<std::string>& args) {
   sa.sa_handler = OnSignal;
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
+  const auto shm_before = shm::Snapshot();
+  // The launcher's own participant: it follows the Clock (to apply faults at their steps and to
+  // learn whom the world dropped) and tells the world of deaths on vigil/Control.
+  std::unique_ptr<ddsbus::DdsTransport> bus;
+  try {
+    bus = std::make_unique<ddsbus::DdsTransport>(domain, "launcher", profile);
+    bus->CreateEndpoints({}, {sim::Topic::kClock});
+    bus->CreateControl(true, false);
+  } catch (const std::exception& e) {
+    throw cli::UsageError(std::string("cannot join DDS domain ") + std::to_string(domain) + ": " +
+                          e.what());
+  }
   const auto start = std::chrono::steady_clock::now();
   nlohmann::json procs = nlohmann::json::array();
   for (auto& c : children) {
+    if (late.count(c.name)) continue;
     Spawn(c);
     procs.push_back(
         {{"name", c.name}, {"pid", c.pid}, {"command", CommandLine(c.argv)}, {"log", c.log}});
   }
   out::WriteJson(out_dir + "/processes.json", {{"processes", procs}, {"launcher_pid", getpid()}});
-  std::cerr << "vigil launch: " << children.size() << " processes on domain " << domain
-            << " (logs in " << out_dir << "/logs)\n";
+  std::cerr << "vigil launch: " << procs.size() << " processes on domain " << domain << " (logs in "
+            << out_dir << "/logs)";
+  if (!spec.runtime.faults.empty())
+    std::cerr << ", " << spec.runtime.faults.size() << " scheduled faults";
+  std::cerr << "\n";
   if (!external.empty())
     std::cerr << "vigil launch: waiting for the external participant " << external << " on domain "
               << domain << "\n";
 
   Child& world = children.front();
+  auto find = [&](const std::string& name) -> Child* {
+    for (auto& c : children)
+      if (c.name == name) return &c;
+    return nullptr;
+  };
   using Clock = std::chrono::steady_clock;
   std::string first_failure;
-  bool forwarded = false;
+  std::vector<std::string> losses;  // what the launcher saw die during the run
+  bool forwarded = false, started = false;
   Clock::time_point world_done{}, failure_at{};
   bool termed = false, killed = false;
+  std::uint64_t seen_step = 0;  // Clocks seen so far: 0 .. seen_step - 1
+  // Fast DDS never discovers a newcomer on the ports of a participant that died while the others
+  // still keep it (until its lease expires): every restarted process gets ids no one had.
+  int next_participant_id = static_cast<int>(children.size()) + 2;
+  auto restart = [&](Child& c, const char* why) {
+    if (c.running) return;
+    auto argv = RejoinArgv(c);
+    argv.insert(argv.end(), {"--participant-id", std::to_string(next_participant_id)});
+    next_participant_id =
+        next_participant_id >= 63 ? static_cast<int>(children.size()) + 2 : next_participant_id + 1;
+    std::swap(argv, c.argv);
+    Spawn(c, true);
+    std::swap(argv, c.argv);
+    std::cerr << "vigil launch: " << why << " " << c.name << " (pid " << c.pid << ")\n";
+  };
   for (;;) {
     int status = 0;
     pid_t pid;
     while ((pid = waitpid(-1, &status, WNOHANG)) > 0)
-      for (auto& c : children)
-        if (c.pid == pid) c.running = false, c.status = status;
+      for (auto& c : children) {
+        if (c.pid != pid || !c.running) continue;
+        c.running = false, c.status = status;
+        if (&c == &world || world_done != Clock::time_point{}) continue;
+        if (c.expected_exit) {
+          if (c.killed_wall_ns != 0)  // a scheduled crash: the world learns when it happened
+            bus->PublishControl(ddsbus::ControlNote{
+                run_id, c.name, "died", "fault: crash, " + Describe(c), "", c.killed_wall_ns});
+          c.killed_wall_ns = 0;
+          continue;
+        }
+        const bool clean = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+        if (clean) continue;  // a member leaves cleanly after the final Clock
+        if (!started || g_interrupt) {
+          if (!clean && first_failure.empty() &&
+              !(g_interrupt && WIFEXITED(status) && WEXITSTATUS(status) == 130))
+            first_failure = c.name, failure_at = Clock::now();
+          continue;
+        }
+        if (WIFEXITED(status) && WEXITSTATUS(status) == 3) continue;  // the world dropped it
+        // A death during the run: the world hears of it at once and goes on without it.
+        bus->PublishControl(ddsbus::ControlNote{run_id, c.name, "died", Describe(c), "", 0});
+        losses.push_back(c.name + " (" + Describe(c) + ")");
+        std::cerr << "vigil launch: " << c.name << " died (" << Describe(c)
+                  << "); the set goes on without it\n";
+        if (c.restarts < respawn) {
+          ++c.restarts;
+          restart(c, "respawned");
+        }
+      }
     const auto now = Clock::now();
+    // Follow the clock: scheduled faults act on the real processes at their steps.
+    std::vector<sim::Clock> clocks;
+    bus->With([&](ddsbus::Received& rx) {
+      for (auto it = rx.by_step.begin(); it != rx.by_step.end();) {
+        for (const auto& e : it->second)
+          if (const auto* c = std::get_if<sim::Clock>(&e.payload); c && e.source == "world")
+            clocks.push_back(*c);
+        it = rx.by_step.erase(it);
+      }
+    });
+    std::sort(clocks.begin(), clocks.end(),
+              [](const sim::Clock& a, const sim::Clock& b) { return a.step < b.step; });
+    for (const auto& ck : clocks) {
+      if (ck.step < seen_step) continue;
+      seen_step = ck.step + 1;
+      started = true;
+      for (const auto& n : ck.dropped)
+        if (Child* c = find(n); c && c->running && !c->expected_exit) {
+          c->expected_exit = true;  // dropped by the world: it leaves by itself (exit 3)
+        }
+      for (const auto& f : spec.runtime.faults) {
+        Child* c = find(f.participant);
+        if (c == nullptr) continue;
+        if (f.step == ck.step && f.kind == sim::FaultKind::kCrash && c->running) {
+          c->expected_exit = true;
+          c->killed_wall_ns = sim::WallNanos();
+          kill(c->pid, SIGKILL);
+          std::cerr << "vigil launch: fault at step " << f.step << ": crash " << c->name << "\n";
+        } else if (f.step == ck.step && f.kind == sim::FaultKind::kPause && c->running) {
+          kill(c->pid, SIGSTOP);
+          c->stopped = true;
+          c->resume_at = now + std::chrono::duration_cast<Clock::duration>(
+                                   std::chrono::duration<double>(f.seconds));
+          std::cerr << "vigil launch: fault at step " << f.step << ": pause " << c->name << " for "
+                    << PrintNumber(f.seconds) << " s\n";
+        } else if ((f.kind == sim::FaultKind::kRestart || f.kind == sim::FaultKind::kStart) &&
+                   f.step == ck.step + 1 && c->role != sim::Role::kLogger) {
+          // Started a step ahead: the world holds the boundary until it has joined.
+          if (c->running) {  // the crash's kill has not been reaped yet
+            int st = 0;
+            waitpid(c->pid, &st, 0);
+            c->running = false, c->status = st;
+          }
+          restart(*c, f.kind == sim::FaultKind::kStart ? "fault: start" : "fault: restart");
+        }
+      }
+    }
+    // A logger's restart is not tied to a step: the world holds the clock until it is back.
+    for (const auto& f : spec.runtime.faults)
+      if (f.kind == sim::FaultKind::kRestart) {
+        Child* c = find(f.participant);
+        if (c && c->role == sim::Role::kLogger && !c->running && c->expected_exit &&
+            c->restarts == 0 && seen_step <= f.step + 1) {
+          ++c->restarts;
+          restart(*c, "fault: restart");
+        }
+      }
+    for (auto& c : children)
+      if (c.stopped && now >= c.resume_at) {
+        kill(c.pid, SIGCONT);
+        c.stopped = false;
+      }
     bool any = false;
     for (const auto& c : children) any = any || c.running;
     if (!any) break;
@@ -208,25 +388,17 @@ int Launch(const std::vector<std::string>& args) {
       kill(world.pid, SIGTERM);  // the world ends the run: final Clock, the logger closes the file
       forwarded = true;
     }
-    for (const auto& c : children)
-      if (first_failure.empty() && Failed(c) &&
-          !(g_interrupt && WIFEXITED(c.status) && WEXITSTATUS(c.status) == 130)) {
-        first_failure = c.name;
-        failure_at = now;
-      }
     if (!world.running && world_done == Clock::time_point{}) world_done = now;
-    // A member failed while the world runs: the world notices (liveliness, step timeout) and ends
-    // the run itself; if it does not within its step timeout, stop it.
+    // A process failed before the run started: the world would wait out its discovery timeout.
     if (!first_failure.empty() && world.running && !forwarded &&
-        now - failure_at >
-            std::chrono::duration<double>(spec.runtime.step_timeout + discovery_timeout + 5)) {
+        now - failure_at > std::chrono::seconds(2)) {
       kill(world.pid, SIGTERM);
       forwarded = true;
     }
     const bool ending = world_done != Clock::time_point{};
     if (ending && !termed && now - world_done > std::chrono::seconds(15)) {
       for (const auto& c : children)
-        if (c.running) kill(c.pid, SIGTERM);
+        if (c.running) kill(c.pid, SIGCONT), kill(c.pid, SIGTERM);
       termed = true;
     }
     if (ending && !killed && now - world_done > std::chrono::seconds(25)) {
@@ -234,19 +406,27 @@ int Launch(const std::vector<std::string>& args) {
         if (c.running) kill(c.pid, SIGKILL);
       killed = true;
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
+  bus.reset();
   const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+  const auto shm_left = shm::RemoveLeftovers(shm_before);
 
+  // The exit code tells the truth: the world's verdict on the run, or the process that failed.
   int code = 0;
   const bool interrupted = g_interrupt.load();
+  const bool world_ok = WIFEXITED(world.status) && WEXITSTATUS(world.status) == 0;
+  const bool world_130 = WIFEXITED(world.status) && WEXITSTATUS(world.status) == 130;
+  if (first_failure.empty() && !world_ok && !(interrupted && world_130))
+    first_failure =
+        LastLine(world.log).find("logger lost") != std::string::npos ? "logger" : "world";
   if (!first_failure.empty()) {
     for (const auto& c : children) {
       if (c.name != first_failure) continue;
       std::cerr << "vigil launch: process " << c.name << " failed (" << Describe(c)
                 << "): " << LastLine(c.log) << "\n  log: " << c.log << "\n";
     }
-    if (first_failure != "world" && Failed(world))
+    if (first_failure != "world" && !world_ok)
       std::cerr << "vigil launch: world: " << LastLine(world.log) << "\n";
     code = 1;
   } else if (interrupted) {
@@ -274,8 +454,16 @@ int Launch(const std::vector<std::string>& args) {
     std::cerr << "vigil launch: no recording was written (the logger did not start)\n";
     code = code ? code : 1;
   }
+  if (!losses.empty()) std::cout << "processes lost and tolerated: " << losses.size() << "\n";
+  for (const auto& l : losses) std::cout << "  " << l << "\n";
+  if (!shm_left.empty())
+    std::cerr << "vigil launch: " << shm_left.size()
+              << " /dev/shm entries of this set are still in use by other processes\n";
   summary["failed_process"] = first_failure;
   summary["interrupted"] = interrupted;
+  summary["processes_lost"] = losses;
+  summary["faults"] = spec.runtime.faults.size();
+  summary["shm_left"] = shm_left;
   std::vector<std::pair<std::string, std::string>> cmds;
   for (const auto& c : children) cmds.emplace_back(c.name, CommandLine(c.argv));
   if (header.scenario_sha256().empty()) header.set_variant(sim::VariantName(spec.runtime.variant));

@@ -8,6 +8,7 @@
 #include "services/io/input_error.h"
 #include "services/io/recording.h"
 #include "sim/in_process_runner.h"
+#include "sim/lockstep.h"
 #include "sim/process_plan.h"
 #include "tools/common/cli.h"
 #include "tools/common/output.h"
@@ -23,7 +24,7 @@ void OnSignal(int) { g_stop.store(true); }
 
 int RunCommand(const std::vector<std::string>& args) {
   cli::ArgParser p("vigil run", "fly a runtime mission in one process (lock-step, in-memory bus)");
-  std::string scenario, variant, out_dir = "out/run", json_path;
+  std::string scenario, variant, out_dir = "out/run", json_path, faults;
   bool in_process = false, quiet = false;
   double mission_time = 0;
   p.Positional("SCENARIO", "scenario file (JSON)", &scenario);
@@ -35,6 +36,10 @@ int RunCommand(const std::vector<std::string>& args) {
   p.Option("out", "output directory (run.vrec, manifest.json)", &out_dir);
   p.Option("mission-time", "override runtime.mission_time", &mission_time);
   p.Option("json", "write the summary as JSON", &json_path);
+  p.Option("fault",
+           "faults added to runtime.faults, comma-separated STEP:PARTICIPANT:KIND[:SECONDS] "
+           "(applied as the scheduler's events; a pause changes nothing in one process)",
+           &faults);
   p.Switch("quiet", "no progress", &quiet);
   p.Parse(args);
   if (!in_process)
@@ -43,7 +48,9 @@ int RunCommand(const std::vector<std::string>& args) {
   sim::MissionSpec spec = convert::LoadMissionSpec(scenario, &json_text);
   if (!variant.empty()) sim::ParseVariant(variant, &spec.runtime.variant);
   if (mission_time > 0) spec.runtime.mission_time = mission_time;
-  if (auto e = spec.Validate()) throw io::InputError("--mission-time", *e);
+  std::string why;
+  if (!sim::AddFaults(faults, &spec, &why)) throw cli::UsageError("--fault: " + why);
+  if (auto e = spec.Validate()) throw io::InputError("--mission-time/--fault", *e);
   runsum::MakeDirs(out_dir);
   std::vector<std::string> names;
   for (const auto& proc : sim::PlanProcesses(spec)) names.push_back(proc.name);
@@ -68,12 +75,18 @@ int RunCommand(const std::vector<std::string>& args) {
   runsum::PrintSummary(std::cout, spec, metrics, rec, timing);
   auto summary = runsum::SummaryJson(spec, metrics, rec, timing);
   summary["success"] = outcome.end_reason == "completed" && metrics.missed_deadlines == 0;
+  summary["processes_lost"] = outcome.losses;
+  summary["faults"] = spec.runtime.faults.size();
+  if (!outcome.losses.empty())
+    std::cout << "participants lost and tolerated: " << outcome.losses.size() << "\n";
+  for (const auto& l : outcome.losses) std::cout << "  " << l << "\n";
   std::string cmdline = "vigil run";
   for (const auto& a : args) cmdline += " " + a;
   runsum::WriteManifest(out_dir, scenario, header, {{"vigil run (in-process)", cmdline}}, summary);
   if (!json_path.empty()) out::WriteJson(json_path, summary);
   std::cout << "recording: " << vrec << "\n";
-  return outcome.end_reason == "interrupted" ? 130 : 0;
+  if (outcome.end_reason == "interrupted") return 130;
+  return outcome.end_reason == "completed" ? 0 : 1;
 }
 
 }  // namespace

@@ -1,0 +1,69 @@
+#include "tools/vigil/shm_cleanup.h"
+
+#include <filesystem>
+#include <fstream>
+#include <system_error>
+
+namespace vigil::shm {
+
+namespace {
+namespace fs = std::filesystem;
+const char* kDir = "/dev/shm";
+
+bool IsFastDds(const std::string& name) {
+  for (const char* prefix :
+       {"fastrtps_", "sem.fastrtps_", "fast_datasharing_", "sem.fast_datasharing_"})
+    if (name.rfind(prefix, 0) == 0) return true;
+  return false;
+}
+
+// Every /dev/shm path some live process maps or holds open.
+std::set<std::string> InUse() {
+  std::set<std::string> used;
+  std::error_code ec;
+  for (const auto& proc : fs::directory_iterator("/proc", ec)) {
+    const std::string pid = proc.path().filename().string();
+    if (pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream maps(proc.path() / "maps");
+    for (std::string line; std::getline(maps, line);) {
+      const auto at = line.find("/dev/shm/");
+      if (at != std::string::npos) used.insert(fs::path(line.substr(at)).filename().string());
+    }
+    std::error_code ec2;
+    for (const auto& fd : fs::directory_iterator(proc.path() / "fd", ec2)) {
+      std::error_code ec3;
+      const auto target = fs::read_symlink(fd.path(), ec3).string();
+      if (!ec3 && target.rfind("/dev/shm/", 0) == 0)
+        used.insert(fs::path(target).filename().string());
+    }
+  }
+  return used;
+}
+}  // namespace
+
+std::set<std::string> Snapshot() {
+  std::set<std::string> names;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(kDir, ec)) {
+    const auto n = e.path().filename().string();
+    if (IsFastDds(n)) names.insert(n);
+  }
+  return names;
+}
+
+std::vector<std::string> RemoveLeftovers(const std::set<std::string>& before) {
+  const auto used = InUse();
+  std::vector<std::string> held;
+  for (const auto& n : Snapshot()) {
+    if (before.count(n)) continue;
+    if (used.count(n)) {
+      held.push_back(n);
+      continue;
+    }
+    std::error_code ec;
+    fs::remove(fs::path(kDir) / n, ec);
+  }
+  return held;
+}
+
+}  // namespace vigil::shm
