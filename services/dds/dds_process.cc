@@ -627,7 +627,11 @@ int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const Proce
   std::uint64_t next = 0;
   bool started = false;
   const double clock_timeout = 3 * spec.runtime.step_timeout + 10;
-  std::size_t notes_at_step = 0;
+  // A reader the world announced lost never acknowledges, and stays matched until its lease
+  // expires: for that long after a loss note, an acknowledgement wait is cut short.
+  const double lease = o.lease > 0 ? o.lease : 2.0;
+  std::size_t notes_seen = 0;
+  SteadyClock::time_point last_loss{};
   for (;;) {
     sim::Clock clock;
     std::string world_gone;
@@ -723,7 +727,8 @@ int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const Proce
       if (next > 0)  // a joiner discards what came before its first step
         inbox = TakeUpTo(rx, next - 1, host, clock.free_running ? nullptr : &clock, accept);
       if (!consume) inbox.clear();
-      notes_at_step = rx.notes.size();
+      if (rx.notes.size() > notes_seen) last_loss = SteadyClock::now();
+      notes_seen = rx.notes.size();
     });
     sim::StepContext ctx{next, clock.time, spec.runtime.step, clock.final, clock.end_reason};
     ctx.dropped = clock.dropped;
@@ -735,9 +740,17 @@ int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const Proce
     sim::Envelope done = out.back();
     out.pop_back();
     PublishAll(*tr, host, out);
-    if (!out.empty())
-      tr->WaitAcked(spec.runtime.step_timeout,
-                    [&](Received& rx) { return rx.notes.size() > notes_at_step; });
+    if (!out.empty()) {
+      // Bounded well below the step timeout: a reader that never acknowledges (lost, or stuck)
+      // must not make this member miss its StepDone and be dropped in its place.
+      const auto since = SteadyClock::now();
+      tr->WaitAcked(std::min(2.0, 0.25 * spec.runtime.step_timeout), [&](Received& rx) {
+        if (rx.notes.size() > notes_seen) last_loss = SteadyClock::now();
+        notes_seen = rx.notes.size();
+        return last_loss != SteadyClock::time_point{} && SecondsSince(last_loss) < lease + 2 &&
+               SecondsSince(since) > 0.02;
+      });
+    }
     PublishAll(*tr, host, {done});
     if (clock.final) {
       // Give the final StepDone time to be acknowledged by the world. Readers of processes that

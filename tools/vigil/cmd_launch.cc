@@ -227,6 +227,9 @@ int Launch(const std::vector<std::string>& args) {
   sa.sa_handler = OnSignal;
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
+  // What earlier killed sets left and nobody holds goes first (a newcomer on a dead process's
+  // shared-memory port is not reliably discovered); then what this set creates is tracked.
+  shm::RemoveLeftovers({});
   const auto shm_before = shm::Snapshot();
   // The launcher's own participant: it follows the Clock (to apply faults at their steps and to
   // learn whom the world dropped) and tells the world of deaths on vigil/Control.

@@ -15,7 +15,8 @@ namespace vigil::shm {
 
 /// Fast DDS's entries in /dev/shm now.
 std::set<std::string> Snapshot();
-/// Removes the entries not in `before` that no process holds; returns those still held.
+/// Removes the entries not in `before` that no process holds; returns those still held. With an
+/// empty `before`, removes every Fast DDS entry no live process holds (what dead sets left).
 std::vector<std::string> RemoveLeftovers(const std::set<std::string>& before);
 
 }  // namespace vigil::shm
