@@ -55,7 +55,9 @@ class Enumerator {
                                                         : std::numeric_limits<std::uint64_t>::max();
   }
 
-  /// Enumerates from `start` (tours: every object in turn; cycles: object 0 only).
+  /// Enumerates from `start` (tours: every object in turn; cycles: object 0 only). Iterative
+  /// (an explicit stack of frames), so a schedule of any length (a deadline of 1e6 allows tours
+  /// of hundreds of thousands of visits) costs heap memory, never the call stack.
   void Run(int start) {
     start_ = start;
     seq_.assign(1, start);
@@ -66,16 +68,44 @@ class Enumerator {
     visited_ = 1;
     last_depot_ = 0.0;
     first_depot_ = -1.0;
-    Node();
+    stack_.clear();
+    if (!Enter()) return;
+    stack_.emplace_back();
+    while (!stack_.empty()) {
+      Frame& f = stack_.back();
+      if (f.applied >= 0) Undo(&f);
+      const int j = NextChild(&f);
+      if (j < 0) {
+        stack_.pop_back();  // every extension of this partial schedule tried
+        continue;
+      }
+      Apply(&f, j);
+      if (lookahead_ && !LookAhead(j)) {
+        ++count_->pruned;
+        continue;  // undone at the top of the next iteration
+      }
+      if (!Enter()) return;  // Run() re-initialises everything, so no unwinding is needed
+      stack_.emplace_back();
+    }
   }
 
   bool aborted() const { return count_->cut; }
 
  private:
+  /// One level of the depth-first search: the next location to try after seq_.back() and the
+  /// state the applied visit overwrote.
+  struct Frame {
+    int next = 0;      ///< next candidate location
+    int applied = -1;  ///< the location currently appended to seq_ (-1: none)
+    double saved_t = 0.0, saved_last = 0.0, saved_first = 0.0;
+    int saved_visited = 0;
+  };
+
   double Deadline(int i) const { return p_.objects[static_cast<std::size_t>(i)].deadline; }
 
-  /// One partial schedule seq_ (passed continuity). Returns false when the search must stop.
-  bool Node() {
+  /// A partial schedule seq_ that passed continuity: counts it, charges the stop condition and
+  /// records it when it closes. Returns false when the search must stop.
+  bool Enter() {
     ++count_->explored;
     if (count_->explored % kProgressEvery == 0 && on_progress_) on_progress_();
     if (stop_.Charge()) {
@@ -91,46 +121,55 @@ class Enumerator {
         return false;
       }
     }
-    if (seq_.size() >= max_len_) return true;
-    for (int j = 0; j < m_; ++j) {
-      if (j == c || (mode_ == Mode::kTour && j == start_)) continue;  // (3.22); tours: Alg 3.2
-      if (!Continuity(c, j)) {
-        ++count_->pruned;
-        continue;
-      }
-      // Apply the visit, recurse, undo.
-      const double saved_t = t_;
-      const double saved_last = j < n_ ? last_[static_cast<std::size_t>(j)] : last_depot_;
-      const double saved_first = j < n_ ? first_[static_cast<std::size_t>(j)] : first_depot_;
-      const int saved_visited = visited_;
-      t_ += travel_(c, j);
-      if (j < n_) {
-        auto& f = first_[static_cast<std::size_t>(j)];
-        if (f < 0.0) f = t_, ++visited_;
-        last_[static_cast<std::size_t>(j)] = t_;
-      } else {
-        if (first_depot_ < 0.0) first_depot_ = t_;
-        last_depot_ = t_;
-      }
-      seq_.push_back(j);
-      bool go_on = true;
-      if (!lookahead_ || LookAhead(j)) {
-        go_on = Node();
-      } else {
-        ++count_->pruned;
-      }
-      seq_.pop_back();
-      t_ = saved_t;
-      visited_ = saved_visited;
-      if (j < n_) {
-        last_[static_cast<std::size_t>(j)] = saved_last;
-        first_[static_cast<std::size_t>(j)] = saved_first;
-      } else {
-        last_depot_ = saved_last, first_depot_ = saved_first;
-      }
-      if (!go_on) return false;
-    }
     return true;
+  }
+
+  /// The next extension of seq_ that passes continuity (Algorithm 3.3), or -1.
+  int NextChild(Frame* f) {
+    if (seq_.size() >= max_len_) return -1;
+    const int c = seq_.back();
+    while (f->next < m_) {
+      const int j = f->next++;
+      if (j == c || (mode_ == Mode::kTour && j == start_)) continue;  // (3.22); tours: Alg 3.2
+      if (Continuity(c, j)) return j;
+      ++count_->pruned;
+    }
+    return -1;
+  }
+
+  /// Appends the visit to j, saving what it overwrites in `f`.
+  void Apply(Frame* f, int j) {
+    const int c = seq_.back();
+    f->applied = j;
+    f->saved_t = t_;
+    f->saved_last = j < n_ ? last_[static_cast<std::size_t>(j)] : last_depot_;
+    f->saved_first = j < n_ ? first_[static_cast<std::size_t>(j)] : first_depot_;
+    f->saved_visited = visited_;
+    t_ += travel_(c, j);
+    if (j < n_) {
+      auto& first = first_[static_cast<std::size_t>(j)];
+      if (first < 0.0) first = t_, ++visited_;
+      last_[static_cast<std::size_t>(j)] = t_;
+    } else {
+      if (first_depot_ < 0.0) first_depot_ = t_;
+      last_depot_ = t_;
+    }
+    seq_.push_back(j);
+  }
+
+  /// Removes the visit Apply() appended.
+  void Undo(Frame* f) {
+    const int j = f->applied;
+    seq_.pop_back();
+    t_ = f->saved_t;
+    visited_ = f->saved_visited;
+    if (j < n_) {
+      last_[static_cast<std::size_t>(j)] = f->saved_last;
+      first_[static_cast<std::size_t>(j)] = f->saved_first;
+    } else {
+      last_depot_ = f->saved_last, first_depot_ = f->saved_first;
+    }
+    f->applied = -1;
   }
 
   /// Algorithm 3.3 for the step c -> j: the gap since the last visit of every object (since the
@@ -193,6 +232,7 @@ class Enumerator {
   std::vector<double> last_, first_;
   int visited_ = 0;
   double last_depot_ = 0.0, first_depot_ = -1.0;
+  std::vector<Frame> stack_;
 };
 
 /// A cyclic schedule is reported once: as the lexicographically smallest of its rotations that

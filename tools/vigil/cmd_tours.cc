@@ -1,5 +1,6 @@
 // `vigil tours`: the minimum cost-rate path of seed §3.2 (persistent visitation with fuel and
 // refuelling depots): tour search, periodic fuel purchases, replay, report, map and timeline.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -19,6 +20,10 @@ namespace {
 
 using fuel::FuelProblem;
 using fuel::PricedSchedule;
+
+/// Seconds a search may take when neither --time-budget nor fuel.time_budget says: long deadlines
+/// allow astronomically many tours, and a command that never returns helps nobody.
+constexpr double kDefaultTimeBudget = 60.0;
 
 std::string Route(const FuelProblem& p, const std::vector<int>& visits) {
   std::string s;
@@ -200,7 +205,9 @@ int RunTours(const std::vector<std::string>& args) {
   ap.Option("max-tours",
             "stop the tour search after N tours (0 = no limit; absent = scenario's fuel.max_tours)",
             &max_tours);
-  ap.Option("time-budget", "seconds for the searches (negative = scenario's fuel.time_budget)",
+  ap.Option("time-budget",
+            "seconds for the searches (0 = no limit; absent = scenario's fuel.time_budget, or " +
+                Num(kDefaultTimeBudget) + " s when the scenario sets none)",
             &budget);
   ap.Option(
       "max-length",
@@ -224,7 +231,16 @@ int RunTours(const std::vector<std::string>& args) {
   if (seed_pruning) p.bounds.lookahead = false;
   p.bounds.keep_tours = static_cast<std::size_t>(top);
   if (auto e = p.Validate()) throw cli::UsageError("--max-length: " + e->ToString());
-  if (budget < 0.0) budget = sc.time_budget;
+  if (ap.Given("time-budget") && !(budget >= 0.0 && std::isfinite(budget)))
+    throw cli::UsageError("--time-budget: expected seconds >= 0 (0 = no limit), got " +
+                          Num(budget));
+  // A tour may last up to the longest deadline, so long deadlines mean astronomically many
+  // tours: without a budget of its own a search stops after kDefaultTimeBudget and says so.
+  std::string budget_source = "--time-budget";
+  if (!ap.Given("time-budget")) {
+    budget = sc.time_budget > 0.0 ? sc.time_budget : kDefaultTimeBudget;
+    budget_source = sc.time_budget > 0.0 ? "fuel.time_budget" : "default";
+  }
   const StopCondition stop = budget > 0.0 ? StopCondition::AfterSeconds(budget) : StopCondition();
 
   Progress progress("partial schedules explored", 0, quiet);
@@ -243,6 +259,9 @@ int RunTours(const std::vector<std::string>& args) {
             << ", f_c = " << Num(p.vehicle.consumption_rate)
             << ", endurance r_f = " << Num(p.Endurance()) << ", v = " << Num(p.vehicle.speed)
             << ")\n";
+  std::cout << "time budget: "
+            << (budget > 0.0 ? Num(budget) + " s (" + budget_source + ")" : std::string("none"))
+            << "\n";
   std::cout << "status: " << SolveStatusName(result.status) << ": " << result.message << "\n";
   std::cout << "tour search: " << result.tours.found << " tours found, " << result.tours.explored
             << " partial tours explored, " << result.tours.pruned << " extensions pruned"
@@ -302,6 +321,8 @@ int RunTours(const std::vector<std::string>& args) {
     }
     j["cyclic_search"]["max_length"] = p.bounds.max_cycle_length;
     j["wall_seconds"] = result.stats.wall_seconds;
+    j["time_budget"] = budget;
+    j["time_budget_source"] = budget > 0.0 ? budget_source : "none";
     j["infeasible_reason"] = result.infeasible_reason;
     j["cycle_wins"] = result.cycle_wins;
     if (best) j["best"] = ScheduleJson(p, *best);
