@@ -5,6 +5,7 @@
 /// Field paths use the names of the scenario file, e.g. `stationary[2].deadline`, so that the
 /// services layer can report "file, field, expected" without translating names.
 
+#include <charconv>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -28,16 +29,17 @@ struct FieldError {
 using Validation = std::optional<FieldError>;
 
 /// Builds a field path such as `stationary[3].deadline`.
-inline std::string FieldPath(const std::string& list, std::size_t index, const std::string& member) {
+inline std::string FieldPath(const std::string& list, std::size_t index,
+                             const std::string& member) {
   return list + "[" + std::to_string(index) + "]" + (member.empty() ? "" : "." + member);
 }
 
-/// Prints a number the way error messages show it (shortest round-trip form).
+/// Prints a number the way people write it: the shortest form that reads back as the same
+/// double (`19.8`, not `19.800000000000001`; `30`, `1e-12`, `inf`, `nan`).
 inline std::string PrintNumber(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
 }
 
 }  // namespace vigil
