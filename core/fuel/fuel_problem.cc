@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <string>
 
 namespace vigil::fuel {
 
@@ -51,6 +52,13 @@ Eigen::MatrixXd FuelProblem::TravelTimes() const {
 Validation FuelProblem::Validate() const {
   if (objects.empty()) return FieldError{"stationary", "at least one stationary object", "none"};
   for (std::size_t i = 0; i < objects.size(); ++i) {
+    for (std::size_t k = 0; k < i; ++k) {
+      if (objects[k].id == objects[i].id) {
+        return FieldError{
+            FieldPath("stationary", i, "id"), "an id not used by another stationary agent",
+            std::to_string(objects[i].id) + " (also stationary[" + std::to_string(k) + "])"};
+      }
+    }
     if (!Finite(objects[i].position)) {
       return FieldError{FieldPath("stationary", i, "position"), "finite coordinates", "not finite"};
     }
@@ -89,7 +97,7 @@ Validation FuelProblem::Validate() const {
   for (std::size_t a = 0; a < LocationCount(); ++a) {
     for (std::size_t b = a + 1; b < LocationCount(); ++b) {
       const auto ia = static_cast<int>(a), ib = static_cast<int>(b);
-      if ((Position(ia) - Position(ib)).norm() <= 1e-9 * (1.0 + Position(ia).norm())) {
+      if (SamePlace(Position(ia), Position(ib))) {
         return FieldError{FieldOf(ib) + ".position", "a position distinct from " + FieldOf(ia),
                           "the same position"};
       }

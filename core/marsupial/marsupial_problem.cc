@@ -7,6 +7,8 @@ namespace vigil::marsupial {
 
 namespace {
 
+constexpr double kMaxStartDistance = 1e6;
+
 bool Finite(const Point2& p) { return std::isfinite(p.x()) && std::isfinite(p.y()); }
 
 std::string PrintPoint(const Point2& p) {
@@ -34,6 +36,12 @@ Validation MarsupialProblem::Validate() const {
   if (carrier_start.norm() == 0.0)
     return FieldError{"carrier_start",
                       "a point other than the origin (the object and sensor are there)",
+                      PrintPoint(carrier_start)};
+  // Distances enter squared and through logarithms: far beyond this the transcription's numbers
+  // lose every digit and no start reaches a feasible point.
+  if (!(carrier_start.norm() <= kMaxStartDistance))
+    return FieldError{"carrier_start",
+                      "a point within " + PrintNumber(kMaxStartDistance) + " of the origin",
                       PrintPoint(carrier_start)};
   if (auto e = CheckAgent("carrier", carrier)) return e;
   if (auto e = CheckAgent("passenger", passenger)) return e;

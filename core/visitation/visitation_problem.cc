@@ -28,12 +28,11 @@ Validation VisitationProblem::Validate() const {
                         PrintNumber(o.deadline)};
     }
     for (std::size_t k = 0; k < i; ++k) {
-      if (objects[k].position == o.position) {
-        return FieldError{
-            FieldPath("stationary", i, "position"),
-            "a position different from every other object's (found the one of stationary[" +
-                std::to_string(k) + "])",
-            ""};
+      if (SamePlace(objects[k].position, o.position)) {
+        return FieldError{FieldPath("stationary", i, "position"),
+                          "a position distinct from stationary[" + std::to_string(k) +
+                              "]'s (closer than 1e-9 relative: one place)",
+                          ""};
       }
     }
   }

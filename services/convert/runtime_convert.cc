@@ -44,12 +44,13 @@ sim::MissionSpec ToMissionSpec(const pb::Scenario& sc, const std::string& source
   if (!r.variant().empty() && !sim::ParseVariant(r.variant(), &s.runtime.variant))
     throw io::InputError(source, "runtime.variant",
                          "expected \"central\" or \"decentralized\", got \"" + r.variant() + "\"");
-  if (r.step() != 0) s.runtime.step = r.step();
-  if (r.mission_time() != 0) s.runtime.mission_time = r.mission_time();
+  // Absent fields take their documented defaults; a 0 given is refused by Validate().
+  if (r.has_step()) s.runtime.step = r.step();
+  if (r.has_mission_time()) s.runtime.mission_time = r.mission_time();
   if (!r.heuristic().empty()) s.runtime.heuristic = r.heuristic();
   s.runtime.fuel_reserve = r.fuel_reserve();
   if (r.sensors_per_process() != 0) s.runtime.sensors_per_process = r.sensors_per_process();
-  if (r.step_timeout() != 0) s.runtime.step_timeout = r.step_timeout();
+  if (r.has_step_timeout()) s.runtime.step_timeout = r.step_timeout();
   const sim::Mission* mission = sim::FindMission(s.runtime.mission);
   if (mission == nullptr) {
     std::string names;
@@ -66,7 +67,7 @@ sim::MissionSpec ToMissionSpec(const pb::Scenario& sc, const std::string& source
     setup->config.planner_work_limit = ps.planner_work_limit;
     setup->config.planner_seconds = ps.planner_time_limit;
     setup->stationary_ids = ps.stationary_ids;
-    if (r.mission_time() == 0) s.runtime.mission_time = ps.problem.mission_time;
+    if (!r.has_mission_time()) s.runtime.mission_time = ps.problem.mission_time;
     s.pursuit = std::move(setup);
   }
   if (auto e = s.Validate()) throw io::InputError(source, ToFileIndex(*e, sensors));

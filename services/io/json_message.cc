@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -12,16 +13,28 @@
 #include <unistd.h>
 
 #include "services/io/input_error.h"
+#include "services/io/json_check.h"
 
 namespace vigil::io {
 
 std::string ReadFile(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(path, "", "is a directory (expected a file)");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", std::string("cannot read: ") + std::strerror(errno));
   std::ostringstream s;
   s << in.rdbuf();
   if (in.bad()) throw InputError(path, "", "read error");
   return s.str();
+}
+
+void RequireXmlFile(const std::string& path) {
+  const std::string text = ReadFile(path);
+  const auto first = text.find_first_not_of(" \t\r\n");
+  if (first == std::string::npos || text[first] != '<')
+    throw InputError(path, "",
+                     "not an XML file (expected a Fast DDS XML profile starting with '<')");
 }
 
 namespace {
@@ -70,6 +83,7 @@ void SplitProtobufError(const std::string& raw, std::string* field, std::string*
 void ParseJsonMessage(const std::string& json, const std::string& source,
                       google::protobuf::Message* msg) {
   msg->Clear();
+  CheckJsonShape(json, source, msg->GetDescriptor());
   google::protobuf::util::JsonParseOptions options;
   options.ignore_unknown_fields = false;
   const auto status = google::protobuf::util::JsonStringToMessage(json, msg, options);
@@ -92,7 +106,8 @@ std::string ToJson(const google::protobuf::Message& msg) {
   options.always_print_primitive_fields = true;
   std::string out;
   const auto status = google::protobuf::util::MessageToJsonString(msg, &out, options);
-  if (!status.ok()) throw std::runtime_error("cannot print message: " + std::string(status.message()));
+  if (!status.ok())
+    throw std::runtime_error("cannot print message: " + std::string(status.message()));
   return out;
 }
 

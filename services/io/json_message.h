@@ -2,9 +2,10 @@
 /// \file
 /// Reading and writing Protobuf messages as JSON files (Protobuf's JSON mapping).
 ///
-/// Reading is strict: unknown fields, wrong types and malformed JSON are InputErrors that name the
-/// file and, where Protobuf reports it, the field path. Writing is atomic (temporary file, then
-/// rename), so a failed or interrupted write never leaves a half-written file.
+/// Reading is strict: unknown fields, wrong types, malformed JSON, duplicate keys, nulls and lists
+/// given as objects are InputErrors that name the file and the field path (json_check.h). Writing
+/// is atomic (temporary file, then rename), so a failed or interrupted write never leaves a
+/// half-written file.
 
 #include <string>
 
@@ -12,8 +13,13 @@
 
 namespace vigil::io {
 
-/// Reads the whole file; throws InputError(path, "", "cannot read: ...") if it cannot.
+/// Reads the whole file; throws InputError(path, "", "cannot read: ...") if it cannot (or it is a
+/// directory).
 std::string ReadFile(const std::string& path);
+
+/// Throws InputError unless `path` is a readable file that starts (after white space) like XML,
+/// i.e. with '<': for files such as Fast DDS profiles that vigil passes on without parsing.
+void RequireXmlFile(const std::string& path);
 
 /// Parses `json` into `msg` (cleared first). `source` names the input in errors.
 /// Throws InputError naming the field when Protobuf reports one.

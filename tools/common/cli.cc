@@ -198,4 +198,15 @@ std::string ArgParser::Usage() const {
   return s.str();
 }
 
+double PositiveOverride(const ArgParser& p, const std::string& name, double value,
+                        double fallback) {
+  if (!p.Given(name)) return fallback;
+  if (!(value > 0.0) || !std::isfinite(value)) {
+    std::ostringstream s;
+    s << "--" << name << ": expected a number > 0, got " << value;
+    throw UsageError(s.str());
+  }
+  return value;
+}
+
 }  // namespace vigil::cli

@@ -81,4 +81,9 @@ class ArgParser {
 double ParseDouble(const std::string& text, const std::string& what);
 long long ParseInteger(const std::string& text, const std::string& what);
 
+/// `*value` when the option `--name` was given (then it must be a finite number > 0: otherwise a
+/// UsageError naming the option), `fallback` when it was not. For overrides such as
+/// `--mission-time`, where a non-positive value is a mistake, never "use the default".
+double PositiveOverride(const ArgParser& p, const std::string& name, double value, double fallback);
+
 }  // namespace vigil::cli

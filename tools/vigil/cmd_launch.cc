@@ -19,6 +19,7 @@
 
 #include "services/convert/runtime_convert.h"
 #include "services/io/input_error.h"
+#include "services/io/json_message.h"
 #include "sim/process_plan.h"
 #include "tools/common/cli.h"
 #include "tools/common/output.h"
@@ -115,7 +116,9 @@ int Launch(const std::vector<std::string>& args) {
   if (domain < 0 || domain > 232) throw cli::UsageError("--domain: expected 0..232");
   sim::MissionSpec spec = convert::LoadMissionSpec(scenario);
   if (!variant.empty()) sim::ParseVariant(variant, &spec.runtime.variant);
-  if (mission_time > 0) spec.runtime.mission_time = mission_time;
+  spec.runtime.mission_time =
+      cli::PositiveOverride(p, "mission-time", mission_time, spec.runtime.mission_time);
+  if (!profile.empty()) io::RequireXmlFile(profile);
   if (auto e = spec.Validate()) throw io::InputError("--mission-time", *e);
   const std::string bin = ExeDir() + "/../services/bin";
   if (profile.empty()) profile = bin + "/vigil.xml";

@@ -42,7 +42,8 @@ int RunCommand(const std::vector<std::string>& args) {
   std::string json_text;
   sim::MissionSpec spec = convert::LoadMissionSpec(scenario, &json_text);
   if (!variant.empty()) sim::ParseVariant(variant, &spec.runtime.variant);
-  if (mission_time > 0) spec.runtime.mission_time = mission_time;
+  spec.runtime.mission_time =
+      cli::PositiveOverride(p, "mission-time", mission_time, spec.runtime.mission_time);
   if (auto e = spec.Validate()) throw io::InputError("--mission-time", *e);
   runsum::MakeDirs(out_dir);
   std::vector<std::string> names;
