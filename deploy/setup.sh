@@ -8,7 +8,7 @@ PACKAGES=(
   build-essential cmake ninja-build ccache git pkg-config
   libeigen3-dev libnlopt-cxx-dev
   libprotobuf-dev protobuf-compiler
-  libfastrtps-dev fastddsgen fastdds-tools libssl-dev
+  libfastrtps-dev fastddsgen fastdds-tools libssl-dev zlib1g-dev
   libspdlog-dev nlohmann-json3-dev
   coinor-libclp-dev
   libgtest-dev libgmock-dev libbenchmark-dev

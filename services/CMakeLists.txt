@@ -5,7 +5,9 @@ file(GLOB VIGIL_CONVERT_SOURCES CONFIGURE_DEPENDS
      "${CMAKE_CURRENT_SOURCE_DIR}/io/*.cc" "${CMAKE_CURRENT_SOURCE_DIR}/convert/*.cc")
 add_library(vigil_convert STATIC ${VIGIL_CONVERT_SOURCES})
 find_package(OpenSSL REQUIRED)
-target_link_libraries(vigil_convert PUBLIC vigil_core vigil_sim vigil_proto PRIVATE OpenSSL::Crypto)
+find_package(ZLIB REQUIRED)
+target_link_libraries(vigil_convert PUBLIC vigil_core vigil_sim vigil_proto
+                      PRIVATE OpenSSL::Crypto ZLIB::ZLIB)
 vigil_warnings(vigil_convert)
 
 # DDS transport and the process executables live in services/dds and services/bin when present.

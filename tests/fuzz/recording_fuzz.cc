@@ -1,5 +1,5 @@
-// Fuzzes the .vrec reader: every input either reads (possibly as a torn prefix) or raises
-// InputError.
+// Fuzzes the .vrec reader (formats 1 and 2, strict and salvage): every input either reads
+// (possibly as a torn prefix, or with damage noted) or raises InputError.
 #include "services/io/input_error.h"
 #include "services/io/recording.h"
 #include "tests/fuzz/fuzz_driver.h"
@@ -9,11 +9,15 @@ namespace vigil::fuzz {
 const char* SeedCorpusDir() { return "tests/fuzz/corpus/recording"; }
 
 void FuzzOne(const std::uint8_t* data, std::size_t size) {
-  try {
-    const auto rec =
-        io::ParseRecording(std::string(reinterpret_cast<const char*>(data), size), "fuzz-input");
-    if (rec.torn && rec.torn_at > size) __builtin_trap();  // the torn offset lies inside the input
-  } catch (const io::InputError&) {
+  const std::string bytes(reinterpret_cast<const char*>(data), size);
+  for (const auto mode : {io::ReadMode::kStrict, io::ReadMode::kSalvage}) {
+    try {
+      const auto rec = io::ParseRecording(bytes, "fuzz-input", mode);
+      if (rec.torn && rec.torn_at > size) __builtin_trap();  // the torn offset lies in the input
+      if (rec.damage && mode == io::ReadMode::kStrict) __builtin_trap();  // strict never returns it
+      if (rec.damage && rec.damage->offset > size) __builtin_trap();
+    } catch (const io::InputError&) {
+    }
   }
 }
 

@@ -30,6 +30,12 @@ pb::Record Deterministic(pb::Record r) {
 }
 
 void PrintTail(const io::Recording& rec) {
+  if (rec.damage)
+    std::cout << "DAMAGED (read with --salvage): first bad record " << rec.damage->index
+              << " at byte " << rec.damage->offset << " (after step " << rec.damage->after_step
+              << "): " << rec.damage->what << "; " << rec.damage->bad_records
+              << " damaged region(s) skipped, " << rec.damage->good_after
+              << " good records after the first\n";
   if (rec.torn)
     std::cout << "torn tail at byte " << rec.torn_at << " of " << rec.bytes
               << ": the records before it are intact (the logger was killed mid-write)\n";
@@ -37,8 +43,8 @@ void PrintTail(const io::Recording& rec) {
     std::cout << "no end record: the logger stopped before the run ended\n";
 }
 
-int Info(const std::string& path, const std::string& json_path) {
-  const auto rec = io::ReadRecording(path);
+int Info(const std::string& path, const std::string& json_path, io::ReadMode mode) {
+  const auto rec = io::ReadRecording(path, mode);
   const auto& h = rec.header;
   std::uint64_t last_step = rec.records.empty() ? 0 : rec.records.back().step();
   std::cout << path << ": vigil recording v" << h.format_version() << "\n"
@@ -53,7 +59,8 @@ int Info(const std::string& path, const std::string& json_path) {
             << "  ended:      " << (rec.has_end ? rec.end.reason() : "(no end record)") << "\n";
   PrintTail(rec);
   if (!json_path.empty()) {
-    out::WriteJson(json_path, {{"success", true},
+    out::WriteJson(json_path, {{"success", !rec.damage},
+                               {"damaged", rec.damage.has_value()},
                                {"records", rec.records.size()},
                                {"last_step", last_step},
                                {"ended", rec.has_end ? rec.end.reason() : ""},
@@ -65,8 +72,8 @@ int Info(const std::string& path, const std::string& json_path) {
   return 0;
 }
 
-int Dump(const std::string& path) {
-  const auto rec = io::ReadRecording(path);
+int Dump(const std::string& path, io::ReadMode mode) {
+  const auto rec = io::ReadRecording(path, mode);
   std::cout << Json(rec.header.has_descriptors() ? [&] {
     auto h = rec.header;
     h.clear_descriptors();
@@ -83,9 +90,10 @@ std::string CsvField(const std::string& s) {
   return q + "\"";
 }
 
-int Export(const std::string& path, const std::string& csv, const std::string& json) {
+int Export(const std::string& path, const std::string& csv, const std::string& json,
+           io::ReadMode mode) {
   if (csv.empty() && json.empty()) throw cli::UsageError("export needs --csv FILE or --json FILE");
-  const auto rec = io::ReadRecording(path);
+  const auto rec = io::ReadRecording(path, mode);
   if (!csv.empty()) {
     std::ostringstream s;
     s << "step,time,source,seq,wall_ns,topic,payload\n";
@@ -100,7 +108,8 @@ int Export(const std::string& path, const std::string& csv, const std::string& j
   }
   if (!json.empty()) {
     nlohmann::json j;
-    j["success"] = true;
+    j["success"] = !rec.damage;
+    j["damaged"] = rec.damage.has_value();
     j["torn"] = rec.torn;
     j["ended"] = rec.has_end ? rec.end.reason() : "";
     auto h = rec.header;
@@ -113,8 +122,8 @@ int Export(const std::string& path, const std::string& csv, const std::string& j
   return 0;
 }
 
-int Diff(const std::string& a, const std::string& b) {
-  const auto x = io::ReadRecording(a), y = io::ReadRecording(b);
+int Diff(const std::string& a, const std::string& b, io::ReadMode mode) {
+  const auto x = io::ReadRecording(a, mode), y = io::ReadRecording(b, mode);
   const std::size_t n = std::min(x.records.size(), y.records.size());
   for (std::size_t i = 0; i < n; ++i) {
     if (Deterministic(x.records[i]).SerializeAsString() ==
@@ -135,24 +144,62 @@ int Diff(const std::string& a, const std::string& b) {
   return 0;
 }
 
+/// Checks every checksum and the header's SHA-256: exit 0 when intact (a torn tail is allowed:
+/// it is how a killed logger leaves a file), 1 when damaged, naming the first bad record.
+int Verify(const std::string& path) {
+  io::Recording rec;
+  try {
+    rec = io::ReadRecording(path, io::ReadMode::kSalvage);
+  } catch (const io::DamagedRecording& e) {  // the header itself: nothing to salvage
+    std::cout << path << ": DAMAGED: first bad record: the header at byte " << e.damage().offset
+              << ": " << e.damage().what << "\n";
+    return 1;
+  }
+  std::uint64_t last_step = rec.records.empty() ? 0 : rec.records.back().step();
+  if (rec.damage) {
+    const auto& d = *rec.damage;
+    std::cout << path << ": DAMAGED: first bad record " << d.index << " at byte " << d.offset
+              << " (after step " << d.after_step << "): " << d.what << "\n  " << d.good_after
+              << " good records follow it; " << d.bad_records << " damaged region(s) in all; "
+              << rec.records.size() << " records check (`--salvage` reads them)\n";
+    return 1;
+  }
+  std::cout << path << ": ok: format " << rec.format << ", " << rec.records.size()
+            << " records up to step " << last_step
+            << (rec.format >= 2
+                    ? ", every checksum matches"
+                    : " (format 1 has no checksums: framing and header SHA-256 checked)")
+            << ", header SHA-256 matches\n";
+  PrintTail(rec);
+  return 0;
+}
+
 int Record(const std::vector<std::string>& args) {
   cli::ArgParser p("vigil record",
-                   "inspect a .vrec recording: info | dump | export --csv F --json F | diff A B");
+                   "inspect a .vrec recording: info | dump | export --csv F --json F | diff A B | "
+                   "verify");
   std::string action, file, other, csv, json;
-  p.Positional("ACTION", "info, dump, export or diff", &action);
+  bool salvage = false;
+  p.Positional("ACTION", "info, dump, export, diff or verify", &action);
   p.Positional("RUN.vrec", "recording", &file);
   p.Positional("OTHER.vrec", "second recording (diff)", &other, false);
   p.Option("csv", "export: write CSV here", &csv);
   p.Option("json", "info: summary JSON; export: every record as JSON", &json);
+  p.Switch("salvage",
+           "read a damaged recording anyway: skip the records whose checksums fail (and say so)",
+           &salvage);
   p.Parse(args);
-  if (action == "info") return Info(file, json);
-  if (action == "dump") return Dump(file);
-  if (action == "export") return Export(file, csv, json);
+  const io::ReadMode mode = salvage ? io::ReadMode::kSalvage : io::ReadMode::kStrict;
+  if (action == "info") return Info(file, json, mode);
+  if (action == "dump") return Dump(file, mode);
+  if (action == "export") return Export(file, csv, json, mode);
+  if (action == "verify") return Verify(file);
   if (action == "diff") {
     if (other.empty()) throw cli::UsageError("diff needs two recordings");
-    return Diff(file, other);
+    return Diff(file, other, mode);
   }
-  throw cli::UsageError("unknown action '" + action + "': expected info, dump, export or diff");
+  throw cli::UsageError("unknown action '" + action +
+                        "': expected info, dump, export, diff or verify");
 }
 
 }  // namespace

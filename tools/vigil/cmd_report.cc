@@ -20,8 +20,16 @@ int Report(const std::vector<std::string>& args) {
   p.Positional("RUN.vrec", "recording", &file);
   p.Option("out", "output directory (report.json, slack.png, tracks.png, fuel.png)", &out_dir);
   p.Option("json", "also write the metrics here", &json_path);
+  bool salvage = false;
+  p.Switch("salvage", "report on a damaged recording: skip the records whose checksums fail",
+           &salvage);
   p.Parse(args);
-  const auto rec = io::ReadRecording(file);
+  const auto rec =
+      io::ReadRecording(file, salvage ? io::ReadMode::kSalvage : io::ReadMode::kStrict);
+  if (rec.damage)
+    std::cout << "warning: " << file << " is damaged (first bad record at byte "
+              << rec.damage->offset << "); reporting on the " << rec.records.size()
+              << " records that check\n";
   const auto spec = runsum::SpecOfRecording(rec, file);
   const auto metrics = runsum::MetricsOfRecording(rec, spec);
   runsum::MakeDirs(out_dir);
