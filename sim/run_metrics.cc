@@ -55,6 +55,11 @@ void MetricsAccumulator::Add(const Envelope& e) {
       if (ev->text == kIntruderCaptured) ++m_.captured;
       if (ev->text == kIntruderLost) ++m_.lost;
     }
+  } else if (const auto* cmd = std::get_if<AgentCommand>(&e.payload)) {
+    const bool node = cmd->destination == kBaseNode ||
+                      (cmd->destination > 0 &&
+                       spec_.StationaryIndex(static_cast<std::uint32_t>(cmd->destination)) >= 0);
+    if (!node) ++m_.refused_commands;
   } else if (const auto* a = std::get_if<AgentState>(&e.payload)) {
     auto& am = agents_[a->agent];
     am.id = a->agent;
@@ -71,7 +76,10 @@ RunMetrics MetricsAccumulator::Result() const {
     r.stationary[i].idle_mean = idle_n_[i] ? idle_sum_[i] / static_cast<double>(idle_n_[i]) : 0.0;
     r.worst_slack = std::min(r.worst_slack, r.stationary[i].worst_slack);
   }
-  for (const auto& [id, a] : agents_) r.agents.push_back(a);
+  for (const auto& [id, a] : agents_) {
+    r.agents.push_back(a);
+    if (a.out_of_fuel) ++r.out_of_fuel;
+  }
   return r;
 }
 

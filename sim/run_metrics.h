@@ -39,6 +39,10 @@ struct RunMetrics {
   std::uint64_t samples = 0;
   /// Pursuit mission: intruders that entered, were captured, reached the base (MissionEvents).
   std::uint32_t intruders = 0, captured = 0, lost = 0;
+  /// Agents that ran dry (AgentState::out_of_fuel; the world records a kOutOfFuel event).
+  std::uint32_t out_of_fuel = 0;
+  /// Commands naming no node (neither the base nor a stationary agent): the agent refuses them.
+  std::uint32_t refused_commands = 0;
 
   bool AllVisited() const;
   /// (captured - lost) / intruders, the seed's capture index (§3.3.7); 0 without intruders.

@@ -39,8 +39,21 @@ std::vector<Topic> AgentComponent::Publications() const {
 void AgentComponent::Burn(double duration) {
   if (me_.fuel_capacity <= 0) return;
   const double f = duration * me_.consumption_rate;
+  if (f > s_.fuel) {
+    // Runs dry: the tank never goes below 0 and the agent is out of fuel where it is.
+    s_.fuel_used += s_.fuel;
+    s_.fuel = 0.0;
+    s_.out_of_fuel = true;
+    s_.destination = kNoNode;
+    return;
+  }
   s_.fuel -= f;
   s_.fuel_used += f;
+}
+
+bool AgentComponent::IsNode(std::int32_t node) const {
+  return node == kBaseNode ||
+         (node > 0 && spec_.StationaryIndex(static_cast<std::uint32_t>(node)) >= 0);
 }
 
 bool AgentComponent::Advance(double t0, double dt) {
@@ -103,6 +116,9 @@ void AgentComponent::Step(const StepContext& ctx, std::span<const Envelope> inbo
     for (const auto& e : inbox) {
       const auto* c = std::get_if<AgentCommand>(&e.payload);
       if (c == nullptr || c->agent != me_.id || s_.out_of_fuel) continue;
+      // No such node: refused, not flown (the command is in the recording; the run metrics
+      // count it as refused).
+      if (!IsNode(c->destination)) continue;
       s_.destination = c->destination;
       if (c->sent_wall_ns > 0 && e.rx_wall_ns > 0)
         s_.command_latency_ns = e.rx_wall_ns - c->sent_wall_ns;

@@ -5,6 +5,7 @@
 /// agent it queries it. It executes AgentCommands (central variant) or, in the decentralized
 /// variant, runs the mission's Coordinator itself on what its teammates announced.
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 
@@ -23,7 +24,10 @@ class AgentComponent : public Component {
  private:
   /// Moves from ctx.time - dt to ctx.time; returns true on reaching a stationary agent.
   bool Advance(double t0, double dt);
+  /// Burns fuel for `duration`; a tank that runs dry stays at 0 and the agent is out of fuel.
   void Burn(double duration);
+  /// True for the base and for every stationary agent's id: what a command may name.
+  bool IsNode(std::int32_t node) const;
 
   const MissionSpec& spec_;
   const MobileSpec& me_;

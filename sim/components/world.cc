@@ -39,7 +39,7 @@ void WorldComponent::Step(const StepContext& ctx, std::span<const Envelope> inbo
     if (s->out_of_fuel && !dry_[s->agent]) {
       dry_[s->agent] = true;
       out.Publish(MissionEvent{EventKind::kOutOfFuel, s->agent, kNoNode, e.time, 0.0, 0.0,
-                               "out of fuel in flight"});
+                               "out of fuel (the tank ran dry; the agent stops where it is)"});
     }
   }
   WorldState w;

@@ -20,7 +20,7 @@ struct AgentState {
   std::int32_t destination = kNoNode;  ///< node it flies to (or departs for now), kNoNode = none
   double arrival_time = 0.0;           ///< when it reached `at`
   bool needs_command = false;          ///< at a node with no destination
-  bool out_of_fuel = false;            ///< ran dry in flight; it no longer moves
+  bool out_of_fuel = false;            ///< ran dry (in flight or waiting); it no longer moves
   std::uint32_t refuels = 0;
   double fuel_used = 0.0;
   double distance = 0.0;  ///< flown so far

@@ -82,6 +82,8 @@ void PrintSummary(std::ostream& os, const sim::MissionSpec& spec, const sim::Run
                   s.idle_mean, s.idle_max, s.worst_slack, s.missed);
     os << line;
   }
+  if (m.refused_commands > 0)
+    os << "  refused commands: " << m.refused_commands << " (naming no node; not flown)\n";
   os << "  agent  distance  fuel_used  refuels  out_of_fuel\n";
   for (const auto& a : m.agents) {
     char line[160];
@@ -113,6 +115,8 @@ nlohmann::json SummaryJson(const sim::MissionSpec& spec, const sim::RunMetrics& 
   j["worst_slack"] = m.worst_slack;
   j["fuel_used"] = fuel;
   j["refuels"] = refuels;
+  j["out_of_fuel"] = m.out_of_fuel;
+  j["refused_commands"] = m.refused_commands;
   j["all_visited"] = m.AllVisited();
   j["wall_seconds"] = t.wall_seconds;
   j["steps_per_second"] = t.wall_seconds > 0 ? static_cast<double>(t.steps) / t.wall_seconds : 0.0;
