@@ -1,5 +1,7 @@
 #include "tools/common/run_summary.h"
 
+#include <iostream>
+
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>
@@ -157,6 +159,17 @@ void WriteManifest(const std::string& dir, const std::string& scenario_path,
   j["outcome"] = outcome;
   j["success"] = outcome.value("success", false);
   out::WriteJson(dir + "/manifest.json", j);
+}
+
+void WriteFailureManifest(const std::string& dir, const std::string& scenario_path,
+                          const pb::RecordingHeader& header, const std::string& process,
+                          const std::string& error) {
+  try {
+    WriteManifest(dir, scenario_path, header, {{process, ""}},
+                  {{"success", false}, {"ended", "recording failed"}, {"error", error}});
+  } catch (const std::exception& e) {
+    std::cerr << "manifest.json not written either: " << e.what() << "\n";
+  }
 }
 
 void MakeDirs(const std::string& dir) {

@@ -43,6 +43,13 @@ void WriteManifest(const std::string& dir, const std::string& scenario_path,
                    const std::vector<std::pair<std::string, std::string>>& processes,
                    const nlohmann::json& outcome);
 
+/// The manifest of a run that could not finish its recording (`error` says why, e.g. a full
+/// disk): success false, the error, the process. If even the manifest cannot be written, prints
+/// why on stderr instead of throwing (the run's own error is already being reported).
+void WriteFailureManifest(const std::string& dir, const std::string& scenario_path,
+                          const pb::RecordingHeader& header, const std::string& process,
+                          const std::string& error);
+
 /// Creates `dir` (and parents); throws std::runtime_error naming it.
 void MakeDirs(const std::string& dir);
 

@@ -3,6 +3,7 @@
 // prints the summary. DIR/run.vrec, DIR/manifest.json, DIR/processes.json, DIR/logs/NAME.log.
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/statvfs.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -58,7 +59,13 @@ std::string LastLine(const std::string& path) {
   std::string line, last;
   while (std::getline(in, line))
     if (!line.empty()) last = line;
-  return last;
+  if (!last.empty()) return last;
+  // A process that could not even write its log: say so, and whether the disk is full.
+  struct statvfs fs {};
+  const std::string dir = std::filesystem::path(path).parent_path().string();
+  const bool full = ::statvfs(dir.c_str(), &fs) == 0 && fs.f_bavail == 0;
+  return full ? "(its log is empty: the file system holding " + dir + " is full)"
+              : "(its log is empty)";
 }
 
 std::string Describe(const Child& c) {

@@ -52,16 +52,27 @@ int RunCommand(const std::vector<std::string>& args) {
       io::MakeRecordingHeader(spec, json_text, "in-process", names, out::BuildRevision());
   const std::string vrec = out_dir + "/run.vrec";
   sim::RunOutcome outcome;
+  std::string write_error;  // a full disk or I/O error while recording: reported, not a crash
   {
     io::RecordingWriter writer(vrec, header);
     g_stop = false;
     auto old_int = std::signal(SIGINT, OnSignal);
     auto old_term = std::signal(SIGTERM, OnSignal);
     Progress progress("run", spec.Steps() + 1, quiet);
-    outcome = sim::RunInProcess(spec, &writer, &g_stop, [&](std::uint64_t) { progress.Add(); });
+    try {
+      outcome = sim::RunInProcess(spec, &writer, &g_stop, [&](std::uint64_t) { progress.Add(); });
+    } catch (const io::RecordingWriteError& e) {
+      write_error = e.what();
+      outcome.end_reason = "recording failed";
+    }
     progress.Finish();
     std::signal(SIGINT, old_int);
     std::signal(SIGTERM, old_term);
+  }
+  if (!write_error.empty()) {
+    std::cerr << "vigil run: error: " << write_error << "\n";
+    runsum::WriteFailureManifest(out_dir, scenario, header, "vigil run (in-process)", write_error);
+    return 1;
   }
   const io::Recording rec = io::ReadRecording(vrec);
   const auto metrics = runsum::MetricsOfRecording(rec, spec);
