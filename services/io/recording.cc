@@ -69,6 +69,8 @@ std::size_t Resync(const std::string& d, std::size_t from) {
   std::string_view payload;
   std::size_t next = 0;
   for (std::size_t p = from; p + kFrameExtra <= d.size(); ++p) {
+    // Most offsets hold a "length" longer than the rest of the file: skip those unchecksummed.
+    if (GetU32(d, p) > d.size() - p - kFrameExtra) continue;
     if (ReadFrame(d, p, &payload, &next) == Frame::kOk) return p;
   }
   return d.size();
