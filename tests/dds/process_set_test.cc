@@ -233,15 +233,16 @@ TEST(ProcessSetStop, ADeadParticipantEndsTheRunWithAClearErrorAndAnIntactRecordi
       << rec.end.reason();
 }
 
-TEST(ProcessSetStart, AMissingProfileFailsNamingTheProcess) {
+TEST(ProcessSetStart, AMissingProfileIsRefusedBeforeAnyProcessStarts) {
+  // A bad --profile is bad input (exit 2, the file named), found before the set is started.
   test::ScratchDir dir("dds-noprofile");
   const auto r =
       test::RunVigil({"launch", test::SourcePath(kScenario), "--domain", "125", "--mission-time",
                       "5", "--out", dir.path(), "--profile", dir.File("missing.xml")});
-  EXPECT_NE(r.exit_code, 0);
-  EXPECT_NE(r.err.find("failed"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("profile"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("process "), std::string::npos) << r.err;
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("missing.xml"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("cannot read"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.File("logs"))) << "no process was started";
 }
 
 TEST(ProcessSetStart, ABadScenarioIsRefusedNamingTheField) {
