@@ -3,48 +3,19 @@
 // it is not is printed, and nothing half-written is left under a final name. Needs root to
 // mount the tmpfs; skips with a message otherwise.
 #include <gtest/gtest.h>
-#include <sys/mount.h>
 
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
 #include <stdexcept>
 
 #include "services/io/json_message.h"
 #include "services/io/recording.h"
+#include "tests/support/small_disk.h"
 #include "tests/support/test_support.h"
 
 namespace vigil {
 namespace {
 
-/// A 200 kB tmpfs mounted on a scratch directory for the test's lifetime.
-class SmallDisk {
- public:
-  SmallDisk() : dir_("enospc") {
-    if (::mount("tmpfs", dir_.path().c_str(), "tmpfs", 0, "size=200k") != 0)
-      why_ = std::string("cannot mount a 200 kB tmpfs: ") + std::strerror(errno) +
-             " (the ENOSPC tests need root)";
-  }
-  ~SmallDisk() {
-    if (why_.empty()) ::umount2(dir_.path().c_str(), MNT_DETACH);
-  }
-  bool mounted() const { return why_.empty(); }
-  const std::string& why() const { return why_; }
-  std::string File(const std::string& name) const { return dir_.File(name); }
-
- private:
-  test::ScratchDir dir_;
-  std::string why_;
-};
-
-/// Files under `dir` whose names say they are temporaries (a write that did not finish).
-std::vector<std::string> Leftovers(const std::string& dir) {
-  std::vector<std::string> found;
-  for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
-    if (e.path().filename().string().find(".tmp.") != std::string::npos)
-      found.push_back(e.path().string());
-  return found;
-}
+using test::SmallDisk;
 
 TEST(DiskFull, RunInProcessReportsTheFileAndKeepsARecordingOfWholeSteps) {
   SmallDisk disk;
@@ -65,7 +36,7 @@ TEST(DiskFull, RunInProcessReportsTheFileAndKeepsARecordingOfWholeSteps) {
   EXPECT_GT(in_last, 1u) << "the last step is whole, not one stray record";
   const bool manifest = std::filesystem::exists(disk.File("out/manifest.json"));
   EXPECT_TRUE(manifest || r.err.find("manifest.json not written") != std::string::npos) << r.err;
-  EXPECT_TRUE(Leftovers(disk.File("out")).empty());
+  EXPECT_TRUE(test::TemporaryFilesUnder(disk.File("out")).empty());
 }
 
 TEST(DiskFull, AtomicWritesFailNamingTheFileAndLeaveNothing) {
@@ -80,7 +51,7 @@ TEST(DiskFull, AtomicWritesFailNamingTheFileAndLeaveNothing) {
     EXPECT_NE(std::string(e.what()).find("No space left on device"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(std::filesystem::exists(disk.File("big.json")));
-  EXPECT_TRUE(Leftovers(disk.File("")).empty());
+  EXPECT_TRUE(test::TemporaryFilesUnder(disk.File("")).empty());
 }
 
 TEST(DiskFull, RecordOutputsOnAFullDiskExitOne) {
@@ -99,7 +70,7 @@ TEST(DiskFull, RecordOutputsOnAFullDiskExitOne) {
   EXPECT_NE(r.err.find("all.json"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("No space left on device"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(disk.File("all.json")));
-  EXPECT_TRUE(Leftovers(disk.File("")).empty());
+  EXPECT_TRUE(test::TemporaryFilesUnder(disk.File("")).empty());
 }
 
 }  // namespace
