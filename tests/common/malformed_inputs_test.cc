@@ -126,6 +126,11 @@ std::vector<Row> Rows() {
        2,
        {"no-such-profile.xml", "cannot read"}},
       {"launch: non-XML --profile", {"launch", team, "--profile", team}, 2, {"not an XML file"}},
+      {"launch: negative --rate", {"launch", team, "--rate", "-1"}, 2, {"--rate"}},
+      {"launch: --discovery-timeout 0",
+       {"launch", team, "--discovery-timeout", "0"},
+       2,
+       {"--discovery-timeout", "> 0"}},
       // sweep
       {"sweep: duplicate key",
        {"sweep", "@pursuit/bad-duplicate-key.json", "--depths", "0.3"},

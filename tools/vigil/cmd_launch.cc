@@ -11,6 +11,7 @@
 #include <atomic>
 #include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -121,6 +122,10 @@ int Launch(const std::vector<std::string>& args) {
            &external);
   p.Parse(args);
   if (domain < 0 || domain > 232) throw cli::UsageError("--domain: expected 0..232");
+  if (!(rate >= 0.0) || !std::isfinite(rate))
+    throw cli::UsageError("--rate: expected steps per second >= 0 (0 = lock-step)");
+  discovery_timeout =
+      cli::PositiveOverride(p, "discovery-timeout", discovery_timeout, discovery_timeout);
   sim::MissionSpec spec = convert::LoadMissionSpec(scenario);
   if (!variant.empty()) sim::ParseVariant(variant, &spec.runtime.variant);
   spec.runtime.mission_time =
