@@ -53,6 +53,12 @@ Validation MissionSpec::Validate() const {
                         PrintNumber(s.deadline)};
     if (!std::isfinite(s.position.x()) || !std::isfinite(s.position.y()))
       return FieldError{FieldPath("stationary", i, "position"), "finite coordinates", ""};
+    for (std::size_t k = 0; k < i; ++k)  // the rule of every command (core SamePlace)
+      if (SamePlace(stationary[k].position, s.position))
+        return FieldError{FieldPath("stationary", i, "position"),
+                          "a position distinct from stationary[" + std::to_string(k) +
+                              "]'s (closer than 1e-9 relative: one place)",
+                          ""};
   }
   ids.clear();
   for (std::size_t i = 0; i < mobile.size(); ++i) {
