@@ -49,7 +49,7 @@ sim::MissionSpec ToMissionSpec(const pb::Scenario& sc, const std::string& source
   if (r.has_mission_time()) s.runtime.mission_time = r.mission_time();
   if (!r.heuristic().empty()) s.runtime.heuristic = r.heuristic();
   s.runtime.fuel_reserve = r.fuel_reserve();
-  if (r.sensors_per_process() != 0) s.runtime.sensors_per_process = r.sensors_per_process();
+  if (r.has_sensors_per_process()) s.runtime.sensors_per_process = r.sensors_per_process();
   if (r.has_step_timeout()) s.runtime.step_timeout = r.step_timeout();
   const sim::Mission* mission = sim::FindMission(s.runtime.mission);
   if (mission == nullptr) {
