@@ -46,13 +46,14 @@ sim::MissionSpec ToMissionSpec(const pb::Scenario& sc, const std::string& source
   if (!r.variant().empty() && !sim::ParseVariant(r.variant(), &s.runtime.variant))
     throw io::InputError(source, "runtime.variant",
                          "expected \"central\" or \"decentralized\", got \"" + r.variant() + "\"");
-  if (r.step() != 0) s.runtime.step = r.step();
-  if (r.mission_time() != 0) s.runtime.mission_time = r.mission_time();
+  // Absent fields take their documented defaults; a 0 given is refused by Validate().
+  if (r.has_step()) s.runtime.step = r.step();
+  if (r.has_mission_time()) s.runtime.mission_time = r.mission_time();
   if (!r.heuristic().empty()) s.runtime.heuristic = r.heuristic();
   s.runtime.fuel_reserve = r.fuel_reserve();
-  if (r.sensors_per_process() != 0) s.runtime.sensors_per_process = r.sensors_per_process();
-  if (r.step_timeout() != 0) s.runtime.step_timeout = r.step_timeout();
-  if (r.logger_grace() != 0) s.runtime.logger_grace = r.logger_grace();
+  if (r.has_sensors_per_process()) s.runtime.sensors_per_process = r.sensors_per_process();
+  if (r.has_step_timeout()) s.runtime.step_timeout = r.step_timeout();
+  if (r.has_logger_grace()) s.runtime.logger_grace = r.logger_grace();
   for (int i = 0; i < r.faults_size(); ++i) {
     const auto& f = r.faults(i);
     sim::FaultSpec fs{f.step(), f.participant(), sim::FaultKind::kCrash, f.seconds()};
@@ -78,7 +79,7 @@ sim::MissionSpec ToMissionSpec(const pb::Scenario& sc, const std::string& source
     setup->config.planner_work_limit = ps.planner_work_limit;
     setup->config.planner_seconds = ps.planner_time_limit;
     setup->stationary_ids = ps.stationary_ids;
-    if (r.mission_time() == 0) s.runtime.mission_time = ps.problem.mission_time;
+    if (!r.has_mission_time()) s.runtime.mission_time = ps.problem.mission_time;
     s.pursuit = std::move(setup);
   }
   if (auto e = s.Validate()) throw io::InputError(source, ToFileIndex(*e, sensors));

@@ -5,23 +5,38 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <regex>
 #include <sstream>
 #include <system_error>
+
+#include <fcntl.h>
 #include <unistd.h>
 
 #include "services/io/input_error.h"
+#include "services/io/json_check.h"
 
 namespace vigil::io {
 
 std::string ReadFile(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(path, "", "is a directory (expected a file)");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", std::string("cannot read: ") + std::strerror(errno));
   std::ostringstream s;
   s << in.rdbuf();
   if (in.bad()) throw InputError(path, "", "read error");
   return s.str();
+}
+
+void RequireXmlFile(const std::string& path) {
+  const std::string text = ReadFile(path);
+  const auto first = text.find_first_not_of(" \t\r\n");
+  if (first == std::string::npos || text[first] != '<')
+    throw InputError(path, "",
+                     "not an XML file (expected a Fast DDS XML profile starting with '<')");
 }
 
 namespace {
@@ -70,6 +85,7 @@ void SplitProtobufError(const std::string& raw, std::string* field, std::string*
 void ParseJsonMessage(const std::string& json, const std::string& source,
                       google::protobuf::Message* msg) {
   msg->Clear();
+  CheckJsonShape(json, source, msg->GetDescriptor());
   google::protobuf::util::JsonParseOptions options;
   options.ignore_unknown_fields = false;
   const auto status = google::protobuf::util::JsonStringToMessage(json, msg, options);
@@ -92,27 +108,39 @@ std::string ToJson(const google::protobuf::Message& msg) {
   options.always_print_primitive_fields = true;
   std::string out;
   const auto status = google::protobuf::util::MessageToJsonString(msg, &out, options);
-  if (!status.ok()) throw std::runtime_error("cannot print message: " + std::string(status.message()));
+  if (!status.ok())
+    throw std::runtime_error("cannot print message: " + std::string(status.message()));
   return out;
 }
 
 void WriteFileAtomic(const std::string& path, const std::string& contents) {
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) {
-      throw std::runtime_error(path + ": cannot write: " + std::strerror(errno));
-    }
-    out << contents;
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw std::runtime_error(path + ": write failed");
-    }
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw std::runtime_error(path + ": cannot write: " + std::strerror(errno));
+  // Every step is checked (a full disk shows at write, fsync or close, depending on the file
+  // system); on any failure the temporary goes and nothing appears under the final name.
+  auto fail = [&](const char* what) {
+    const std::string why = std::strerror(errno);
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    throw std::runtime_error(path + ": " + what + ": " + why);
+  };
+  std::size_t done = 0;
+  while (done < contents.size()) {
+    const ssize_t n = ::write(fd, contents.data() + done, contents.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) fail("write failed");
+    done += static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0 && errno != EINVAL) fail("write failed");
+  if (::close(fd) != 0) {
+    const std::string why = std::strerror(errno);
+    ::unlink(tmp.c_str());
+    throw std::runtime_error(path + ": write failed: " + why);
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     const std::string why = std::strerror(errno);
-    std::remove(tmp.c_str());
+    ::unlink(tmp.c_str());
     throw std::runtime_error(path + ": cannot write: " + why);
   }
 }

@@ -7,6 +7,7 @@
 /// variant it keeps the same knowledge all along (where the mission can decide without a
 /// planner), so that when the planner is lost it fails over to deciding for itself at once.
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 
@@ -25,7 +26,10 @@ class AgentComponent : public Component {
  private:
   /// Moves from ctx.time - dt to ctx.time; returns true on reaching a stationary agent.
   bool Advance(double t0, double dt);
+  /// Burns fuel for `duration`; a tank that runs dry stays at 0 and the agent is out of fuel.
   void Burn(double duration);
+  /// True for the base and for every stationary agent's id: what a command may name.
+  bool IsNode(std::int32_t node) const;
 
   const MissionSpec& spec_;
   const MobileSpec& me_;

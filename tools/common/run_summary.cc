@@ -1,5 +1,7 @@
 #include "tools/common/run_summary.h"
 
+#include <iostream>
+
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>
@@ -82,6 +84,8 @@ void PrintSummary(std::ostream& os, const sim::MissionSpec& spec, const sim::Run
                   s.idle_mean, s.idle_max, s.worst_slack, s.missed);
     os << line;
   }
+  if (m.refused_commands > 0)
+    os << "  refused commands: " << m.refused_commands << " (naming no node; not flown)\n";
   os << "  agent  distance  fuel_used  refuels  out_of_fuel\n";
   for (const auto& a : m.agents) {
     char line[160];
@@ -113,6 +117,8 @@ nlohmann::json SummaryJson(const sim::MissionSpec& spec, const sim::RunMetrics& 
   j["worst_slack"] = m.worst_slack;
   j["fuel_used"] = fuel;
   j["refuels"] = refuels;
+  j["out_of_fuel"] = m.out_of_fuel;
+  j["refused_commands"] = m.refused_commands;
   j["all_visited"] = m.AllVisited();
   j["wall_seconds"] = t.wall_seconds;
   j["steps_per_second"] = t.wall_seconds > 0 ? static_cast<double>(t.steps) / t.wall_seconds : 0.0;
@@ -153,6 +159,17 @@ void WriteManifest(const std::string& dir, const std::string& scenario_path,
   j["outcome"] = outcome;
   j["success"] = outcome.value("success", false);
   out::WriteJson(dir + "/manifest.json", j);
+}
+
+void WriteFailureManifest(const std::string& dir, const std::string& scenario_path,
+                          const pb::RecordingHeader& header, const std::string& process,
+                          const std::string& error) {
+  try {
+    WriteManifest(dir, scenario_path, header, {{process, ""}},
+                  {{"success", false}, {"ended", "recording failed"}, {"error", error}});
+  } catch (const std::exception& e) {
+    std::cerr << "manifest.json not written either: " << e.what() << "\n";
+  }
 }
 
 void MakeDirs(const std::string& dir) {

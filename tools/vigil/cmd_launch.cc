@@ -6,6 +6,7 @@
 // respawns the dead with --respawn, and removes what killed processes left in /dev/shm.
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/statvfs.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -13,6 +14,7 @@
 #include <atomic>
 #include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -24,6 +26,7 @@
 #include "services/convert/runtime_convert.h"
 #include "services/dds/dds_transport.h"
 #include "services/io/input_error.h"
+#include "services/io/json_message.h"
 #include "sim/lockstep.h"
 #include "sim/process_plan.h"
 #include "tools/common/cli.h"
@@ -70,7 +73,13 @@ std::string LastLine(const std::string& path) {
   std::string line, last;
   while (std::getline(in, line))
     if (!line.empty()) last = line;
-  return last;
+  if (!last.empty()) return last;
+  // A process that could not even write its log: say so, and whether the disk is full.
+  struct statvfs fs {};
+  const std::string dir = std::filesystem::path(path).parent_path().string();
+  const bool full = ::statvfs(dir.c_str(), &fs) == 0 && fs.f_bavail == 0;
+  return full ? "(its log is empty: the file system holding " + dir + " is full)"
+              : "(its log is empty)";
 }
 
 std::string Describe(const Child& c) {
@@ -152,9 +161,15 @@ int Launch(const std::vector<std::string>& args) {
   p.Parse(args);
   if (domain < 0 || domain > 232) throw cli::UsageError("--domain: expected 0..232");
   if (respawn < 0) throw cli::UsageError("--respawn: expected a count >= 0");
+  if (!(rate >= 0.0) || !std::isfinite(rate))
+    throw cli::UsageError("--rate: expected steps per second >= 0 (0 = lock-step)");
+  discovery_timeout =
+      cli::PositiveOverride(p, "discovery-timeout", discovery_timeout, discovery_timeout);
   sim::MissionSpec spec = convert::LoadMissionSpec(scenario);
   if (!variant.empty()) sim::ParseVariant(variant, &spec.runtime.variant);
-  if (mission_time > 0) spec.runtime.mission_time = mission_time;
+  spec.runtime.mission_time =
+      cli::PositiveOverride(p, "mission-time", mission_time, spec.runtime.mission_time);
+  if (!profile.empty()) io::RequireXmlFile(profile);
   std::string why;
   if (!sim::AddFaults(faults, &spec, &why)) throw cli::UsageError("--fault: " + why);
   if (auto e = spec.Validate()) throw io::InputError("--mission-time/--fault", *e);
