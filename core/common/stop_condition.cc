@@ -20,16 +20,17 @@ StopCondition StopCondition::AfterWork(std::uint64_t units) {
 
 StopCondition StopCondition::OnFlag(const std::atomic<bool>* flag) {
   StopCondition c;
-  c.cancel_ = flag;
+  if (flag) c.cancel_.push_back(flag);
   return c;
 }
 
-StopCondition StopCondition::And(const StopCondition& other) const {
+StopCondition StopCondition::AnyOf(std::initializer_list<StopCondition> conditions) {
   StopCondition c;
-  c.deadline_ = std::min(deadline_, other.deadline_);
-  c.work_limit_ = std::min(work_limit_, other.work_limit_);
-  c.cancel_ = cancel_ ? cancel_ : other.cancel_;
-  c.cancel2_ = (cancel_ && other.cancel_) ? other.cancel_ : (cancel2_ ? cancel2_ : other.cancel2_);
+  for (const StopCondition& o : conditions) {
+    c.deadline_ = std::min(c.deadline_, o.deadline_);
+    c.work_limit_ = std::min(c.work_limit_, o.work_limit_);
+    c.cancel_.insert(c.cancel_.end(), o.cancel_.begin(), o.cancel_.end());
+  }
   return c;
 }
 
@@ -42,8 +43,9 @@ bool StopCondition::ShouldStop() const {
   State& s = *state_;
   if (s.tripped.load(std::memory_order_relaxed)) return true;
   bool stop = false;
-  if (cancel_ && cancel_->load(std::memory_order_relaxed)) stop = true;
-  if (cancel2_ && cancel2_->load(std::memory_order_relaxed)) stop = true;
+  for (const std::atomic<bool>* flag : cancel_) {
+    if (flag->load(std::memory_order_relaxed)) stop = true;
+  }
   if (s.work.load(std::memory_order_relaxed) >= work_limit_) stop = true;
   if (!stop && deadline_ != Clock::time_point::max()) {
     // Reading the clock costs ~20 ns; solvers poll in tight loops, so sample it.

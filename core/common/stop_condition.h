@@ -4,14 +4,16 @@
 ///
 /// Every solver in vigil takes a StopCondition argument instead of deciding for itself how long it
 /// may run (the shape of OMPL's planner termination conditions). A condition combines an optional
-/// wall-clock budget, an optional budget of work units (nodes expanded, iterations) and an optional
-/// external cancellation flag (set from a signal handler or another thread).
+/// wall-clock budget, an optional budget of work units (nodes expanded, iterations) and any number
+/// of external cancellation flags (set from a signal handler or another thread).
 
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <initializer_list>
 #include <limits>
 #include <memory>
+#include <vector>
 
 namespace vigil {
 
@@ -29,8 +31,9 @@ class StopCondition {
   /// Stops when `*flag` becomes true. The flag must outlive the condition.
   static StopCondition OnFlag(const std::atomic<bool>* flag);
 
-  /// Both conditions: stop as soon as either would.
-  StopCondition And(const StopCondition& other) const;
+  /// Stops as soon as any of `conditions` would: the earliest deadline, the smallest work budget
+  /// and every cancellation flag of all of them. The work charged to the result starts at zero.
+  static StopCondition AnyOf(std::initializer_list<StopCondition> conditions);
 
   /// True when the solver should stop now. Cheap: reads the clock at most every 64 calls.
   bool ShouldStop() const;
@@ -47,8 +50,7 @@ class StopCondition {
   };
   Clock::time_point deadline_ = Clock::time_point::max();
   std::uint64_t work_limit_ = std::numeric_limits<std::uint64_t>::max();
-  const std::atomic<bool>* cancel_ = nullptr;
-  const std::atomic<bool>* cancel2_ = nullptr;
+  std::vector<const std::atomic<bool>*> cancel_;
   std::shared_ptr<State> state_ = std::make_shared<State>();
 };
 

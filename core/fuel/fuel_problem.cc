@@ -108,9 +108,13 @@ Validation FuelProblem::Validate() const {
                         "nearest object at " + PrintNumber(nearest)};
     }
   }
-  if (bounds.max_cycle_length > 64) {
+  return std::nullopt;
+}
+
+Validation SearchBounds::Validate() const {
+  if (max_cycle_length > 64) {
     return Error("fuel.max_cycle_length", "at most 64 visits per period",
-                 static_cast<double>(bounds.max_cycle_length));
+                 static_cast<double>(max_cycle_length));
   }
   return std::nullopt;
 }

@@ -45,7 +45,8 @@ struct FuelVehicle {
   double initial_fuel = 0.0;
 };
 
-/// Bounds of the searches (scenario section `fuel`, or `vigil tours` options).
+/// The options of fuel::Solve: bounds of the searches (scenario section `fuel`, or `vigil tours`
+/// options).
 struct SearchBounds {
   /// Stop the tour search after this many tours were found (0 = no limit); the result is "cut".
   std::uint64_t max_tours = 0;
@@ -59,6 +60,9 @@ struct SearchBounds {
   bool lookahead = true;
   /// How many tours (best first) the result keeps for reports and tests (0 = only the best).
   std::size_t keep_tours = 0;
+
+  /// First invalid field under `fuel.` (max_cycle_length at most 64).
+  Validation Validate() const;
 };
 
 /// A persistent visitation problem with fuel (seed §3.2).
@@ -66,7 +70,6 @@ struct FuelProblem {
   std::vector<StationaryObject> objects;  ///< scenario `stationary[]`
   std::vector<FuelDepot> depots;          ///< scenario `depots[]`
   FuelVehicle vehicle;                    ///< scenario `mobile[0]`
-  SearchBounds bounds;                    ///< scenario `fuel`
 
   /// First invalid field, named as in the scenario file: non-positive deadline, speed, capacity
   /// or consumption, negative price, no depot, two locations at the same position (the searches

@@ -22,8 +22,8 @@ class Enumerator {
  public:
   enum class Mode { kTour, kCycle };
 
-  Enumerator(const FuelProblem& problem, const Eigen::MatrixXd& travel, Mode mode,
-             const StopCondition& stop, SearchCount* count,
+  Enumerator(const FuelProblem& problem, const SearchBounds& b, const Eigen::MatrixXd& travel,
+             Mode mode, const StopCondition& stop, SearchCount* count,
              std::function<void(const std::vector<int>&)> on_found,
              std::function<void()> on_progress)
       : p_(problem),
@@ -47,7 +47,6 @@ class Enumerator {
               std::min(nearest_depot_[static_cast<std::size_t>(j)], travel_(j, d));
       }
     }
-    const auto& b = problem.bounds;
     max_len_ = mode == Mode::kTour ? b.max_tour_visits : b.max_cycle_length;
     if (max_len_ == 0) max_len_ = std::numeric_limits<std::size_t>::max();
     lookahead_ = b.lookahead;
@@ -284,15 +283,11 @@ bool SatisfiesContinuityAndClosure(const FuelProblem& problem, const std::vector
   return true;
 }
 
-FuelResult Solve(const FuelProblem& problem, const StopCondition& stop,
-                 const SearchProgressFn& progress) {
+FuelResult Solve(const FuelProblem& problem, const SearchBounds& options, const StopCondition& stop,
+                 const ProgressFn& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   FuelResult r;
-  if (auto e = problem.Validate()) {
-    r.status = SolveStatus::kInvalid;
-    r.message = e->ToString();
-    return r;
-  }
+  if (r.RejectInvalid(problem.Validate()) || r.RejectInvalid(options.Validate())) return r;
   r.infeasible_reason = SimpleInfeasibilityReason(problem);
   if (!r.infeasible_reason.empty()) {
     r.status = SolveStatus::kInfeasible;
@@ -300,9 +295,9 @@ FuelResult Solve(const FuelProblem& problem, const StopCondition& stop,
     return r;
   }
   const Eigen::MatrixXd travel = problem.TravelTimes();
-  const std::size_t keep = problem.bounds.keep_tours;
+  const std::size_t keep = options.keep_tours;
   auto on_progress = [&] {
-    if (progress) progress(r.tours, r.cycles);
+    if (progress) progress({r.tours.explored + r.cycles.explored, 0});
   };
   auto consider = [&](std::optional<PricedSchedule>* best, const std::vector<int>& visits,
                       bool keep_it) {
@@ -325,17 +320,17 @@ FuelResult Solve(const FuelProblem& problem, const StopCondition& stop,
   r.tours.ran = true;
   {
     Enumerator e(
-        problem, travel, Enumerator::Mode::kTour, stop, &r.tours,
+        problem, options, travel, Enumerator::Mode::kTour, stop, &r.tours,
         [&](const std::vector<int>& v) { consider(&r.best_tour, v, true); }, on_progress);
     for (int s = 0; s < static_cast<int>(problem.n()) && !e.aborted(); ++s) e.Run(s);
   }
-  if (problem.bounds.max_cycle_length > 0) {
+  if (options.max_cycle_length > 0) {
     r.cycles.ran = true;
     if (r.tours.cut && stop.ShouldStop()) {
       r.cycles.cut = true;
     } else {
       Enumerator e(
-          problem, travel, Enumerator::Mode::kCycle, stop, &r.cycles,
+          problem, options, travel, Enumerator::Mode::kCycle, stop, &r.cycles,
           [&](const std::vector<int>& v) {
             if (!IsCanonicalRotation(v)) {
               --r.cycles.found;  // counted once, under its canonical rotation
@@ -372,7 +367,7 @@ FuelResult Solve(const FuelProblem& problem, const StopCondition& stop,
     r.status = SolveStatus::kInfeasible;
     m << "no tour exists (all " << r.tours.explored << " partial tours explored)";
     if (r.cycles.ran && !r.cycles.cut) {
-      m << " and no cyclic schedule of at most " << problem.bounds.max_cycle_length << " visits";
+      m << " and no cyclic schedule of at most " << options.max_cycle_length << " visits";
     }
   }
   if (r.cycle_wins) m << "; a general cyclic schedule is cheaper than every tour";
@@ -381,7 +376,7 @@ FuelResult Solve(const FuelProblem& problem, const StopCondition& stop,
   r.stats.nodes_pruned = r.tours.pruned + r.cycles.pruned;
   r.stats.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (const auto* b = r.Best()) r.stats.bound = b->cost_rate;
+  if (r.status == SolveStatus::kOptimal) r.stats.proven_bound = r.best_tour->cost_rate;
   return r;
 }
 

@@ -46,9 +46,6 @@ struct SearchCount {
   bool ran = false;
 };
 
-/// What the caller sees while a search runs (for progress bars; called every few thousand nodes).
-using SearchProgressFn = std::function<void(const SearchCount& tours, const SearchCount& cycles)>;
-
 struct FuelResult : SolveSummary {
   SearchCount tours;                         ///< the seed's tour search
   SearchCount cycles;                        ///< the general cyclic search
@@ -56,7 +53,7 @@ struct FuelResult : SolveSummary {
   std::optional<PricedSchedule> best_cycle;  ///< minimum cost rate among general schedules
   /// True when the best general schedule is strictly cheaper per unit time than every tour.
   bool cycle_wins = false;
-  /// Best tours found (best first), up to bounds.keep_tours, each with its cost rate.
+  /// Best tours found (best first), up to options.keep_tours, each with its cost rate.
   std::vector<PricedSchedule> kept_tours;
   /// For an infeasible instance: the simple reason, when one exists.
   std::string infeasible_reason;
@@ -79,11 +76,13 @@ bool SatisfiesContinuityAndClosure(const FuelProblem& problem, const std::vector
 /// lexicographically smaller sequence of location indices (a deterministic tie-break).
 bool Better(const PricedSchedule& a, const PricedSchedule& b);
 
-/// Runs both searches (the cyclic one when bounds.max_cycle_length > 0), prices every schedule
+/// Runs both searches (the cyclic one when options.max_cycle_length > 0), prices every schedule
 /// found, replays the reported ones and cross-checks their purchases with the LP.
-/// Status: kOptimal (tour search exhausted, best tour proven), kInfeasible (exhausted, no tour),
-/// kStopped (cut: best found so far), kInvalid (Validate() failed).
-FuelResult Solve(const FuelProblem& problem, const StopCondition& stop,
-                 const SearchProgressFn& progress = {});
+/// Status: kOptimal (tour search exhausted, best tour proven; stats.proven_bound = its cost rate,
+/// a bound over tours, not over the general cyclic schedules), kInfeasible (exhausted, no tour),
+/// kStopped (cut: best found so far), kInvalid (the problem or options failed Validate()).
+/// `progress` gets the partial schedules explored (both searches), every few thousand nodes.
+FuelResult Solve(const FuelProblem& problem, const SearchBounds& options,
+                 const StopCondition& stop = {}, const ProgressFn& progress = {});
 
 }  // namespace vigil::fuel

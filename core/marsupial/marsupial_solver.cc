@@ -145,20 +145,11 @@ std::vector<double> RandomStart(const Transcription& tr, std::uint64_t seed, std
 }
 
 MarsupialResult Solve(const MarsupialProblem& problem, const SolverOptions& options,
-                      const StopCondition& stop) {
+                      const StopCondition& stop, const ProgressFn& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   MarsupialResult r;
   r.global_stage_cost = std::numeric_limits<double>::infinity();
-  if (auto e = problem.Validate()) {
-    r.status = SolveStatus::kInvalid;
-    r.message = e->ToString();
-    return r;
-  }
-  if (auto e = options.Validate()) {
-    r.status = SolveStatus::kInvalid;
-    r.message = e->ToString();
-    return r;
-  }
+  if (r.RejectInvalid(problem.Validate()) || r.RejectInvalid(options.Validate())) return r;
   const Transcription tr(problem, options.grid);
   double best = std::numeric_limits<double>::infinity();
   std::uint64_t evaluations = 0;
@@ -189,7 +180,9 @@ MarsupialResult Solve(const MarsupialProblem& problem, const SolverOptions& opti
     r.starts.push_back(s);
     if (s.nlopt_code == static_cast<int>(nlopt::FORCED_STOP)) stopped = true;
     consider(s, x);
-    if (options.on_start_done) options.on_start_done();
+    if (progress) {
+      progress({static_cast<std::uint64_t>(i + 1), static_cast<std::uint64_t>(options.starts)});
+    }
   }
   r.stats.nodes_expanded = evaluations;
   for (const auto& s : r.starts) {
@@ -214,7 +207,6 @@ MarsupialResult Solve(const MarsupialProblem& problem, const SolverOptions& opti
                 std::to_string(r.starts.size()) + "); " + std::to_string(r.agreeing_starts) +
                 " agree with it; necessary conditions " + (r.conditions.Passed() ? "hold" : "FAIL");
   }
-  r.stats.bound = 0.0;
   r.stats.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;

@@ -10,7 +10,6 @@
 /// necessary conditions of §5.2.3 and classified for degeneracy.
 
 #include <cstdint>
-#include <functional>
 #include <vector>
 
 #include "core/common/solve_status.h"
@@ -37,7 +36,6 @@ struct SolverOptions {
   double ftol_rel = 1e-13;     ///< SLSQP relative tolerance on J
   double feasibility = 1e-9;   ///< accepted scaled constraint violation
   double agreement = 1e-6;     ///< relative cost gap under which a start "agrees" with the best
-  std::function<void()> on_start_done;  ///< called after every start (progress display)
 
   /// Field paths as in marsupial.proto (`solver.starts`, ...).
   Validation Validate() const;
@@ -68,9 +66,12 @@ struct MarsupialResult : SolveSummary {
   std::string degeneracy_note;
 };
 
-/// Solves `problem`; stops early (status kStopped, best so far) when `stop` fires.
+/// Solves `problem` (the solver shape of core/common/solve_status.h): kFeasible with the best
+/// feasible start (a local optimum: no bound is proven, stats.proven_bound stays NaN), kFailed when
+/// no start is feasible, kStopped (best so far) when `stop` fires, kInvalid. `progress` is called
+/// after every start with {starts done, options.starts}.
 MarsupialResult Solve(const MarsupialProblem& problem, const SolverOptions& options,
-                      const StopCondition& stop = {});
+                      const StopCondition& stop = {}, const ProgressFn& progress = {});
 
 /// A random program point for start `start` (exposed for tests of the gradients).
 std::vector<double> RandomStart(const Transcription& tr, std::uint64_t seed, std::uint64_t start);

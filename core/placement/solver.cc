@@ -54,6 +54,7 @@ namespace {
 struct Exhaustive {
   const PlacementEvaluator& ev;
   const StopCondition& stop;
+  const ProgressFn& progress;
   std::size_t max_ties;
   PlacementEvaluator::Incremental inc{ev};
   std::vector<int> a;
@@ -103,20 +104,21 @@ struct Exhaustive {
     }
     // Charging the shared stop condition costs atomics: charge in batches of 256 placements.
     if ((++unbilled & 255u) == 0 && stop.Charge(256)) stopped = true;
+    if (progress && (unbilled & 4095u) == 0) progress({r.stats.nodes_expanded, 0});
   }
   std::uint64_t unbilled = 0;
   double info = 0.0;  // Fisher information of r.assignment
 };
 
-}  // namespace
-
 PlacementResult SolveExhaustive(const PlacementEvaluator& ev, const StopCondition& stop,
-                                std::size_t max_ties_listed) {
+                                const ProgressFn& progress, std::size_t max_ties_listed) {
   const auto t0 = Clock::now();
-  Exhaustive search{ev, stop, std::max<std::size_t>(1, max_ties_listed)};
+  Exhaustive search{ev, stop, progress, std::max<std::size_t>(1, max_ties_listed)};
   search.a.assign(static_cast<std::size_t>(ev.num_agents()), -1);
   search.used.assign(static_cast<std::size_t>(ev.num_locations()), 0);
-  search.Visit(0);
+  // A condition that fired before the start stops at once (the search polls in batches).
+  search.stopped = stop.ShouldStop();
+  if (!search.stopped) search.Visit(0);
   PlacementResult r = std::move(search.r);
   if (search.stopped) {
     r.status = SolveStatus::kStopped;
@@ -125,8 +127,8 @@ PlacementResult SolveExhaustive(const PlacementEvaluator& ev, const StopConditio
     r.status = SolveStatus::kOptimal;
     r.message = "all " + std::to_string(r.stats.nodes_expanded) + " placements evaluated; " +
                 std::to_string(r.tie_count) + (r.tie_count == 1 ? " optimum" : " tied optima");
+    r.stats.proven_bound = r.cost;
   }
-  r.stats.bound = r.cost;
   Finish(ev, r, t0);
   return r;
 }
@@ -180,7 +182,9 @@ PlacementResult SolveKOpt(const PlacementEvaluator& ev, std::vector<int> start, 
   if (start_ok && !coloc && HasRepeat(start)) start_ok = false;
   if (!start_ok) {
     r.status = SolveStatus::kInvalid;
-    r.message = "k-opt needs k >= 1 and a start placement with one location per agent";
+    r.message = "solver.start: expected one location index in [0, " + std::to_string(m) +
+                ") per agent (" + std::to_string(g) + " agents)" +
+                (coloc ? "" : ", no two agents at one location");
     return r;
   }
   k = std::min(k, g);
@@ -233,18 +237,34 @@ PlacementResult SolveKOpt(const PlacementEvaluator& ev, std::vector<int> start, 
   return r;
 }
 
-PlacementResult SolvePlacement(const PlacementProblem& problem, const SolverOptions& options,
-                               const StopCondition& stop) {
-  if (auto e = problem.Validate()) {
-    PlacementResult r;
-    r.status = SolveStatus::kInvalid;
-    r.message = e->ToString();
-    return r;
+}  // namespace
+
+Validation SolverOptions::Validate() const {
+  if (k < 1) return FieldError{"solver.k", "at least 1 agent moved per move", std::to_string(k)};
+  for (std::size_t i = 0; i < start.size(); ++i) {
+    if (start[i] < 0) {
+      return FieldError{FieldPath("solver.start", i, ""), "a location index >= 0",
+                        std::to_string(start[i])};
+    }
   }
-  const PlacementEvaluator ev(problem);
+  if (max_ties_listed < 1) return FieldError{"solver.max_ties_listed", "at least 1", "0"};
+  return std::nullopt;
+}
+
+PlacementResult Solve(const PlacementProblem& problem, const SolverOptions& options,
+                      const StopCondition& stop, const ProgressFn& progress) {
+  PlacementResult r;
+  if (r.RejectInvalid(problem.Validate()) || r.RejectInvalid(options.Validate())) return r;
+  return Solve(PlacementEvaluator(problem), options, stop, progress);
+}
+
+PlacementResult Solve(const PlacementEvaluator& ev, const SolverOptions& options,
+                      const StopCondition& stop, const ProgressFn& progress) {
+  PlacementResult r;
+  if (r.RejectInvalid(options.Validate())) return r;
   switch (options.kind) {
     case SolverKind::kExhaustive:
-      return SolveExhaustive(ev, stop, options.max_ties_listed);
+      return SolveExhaustive(ev, stop, progress, options.max_ties_listed);
     case SolverKind::kGreedy:
       return SolveGreedy(ev, stop);
     case SolverKind::kKOpt: {

@@ -1,6 +1,7 @@
 #pragma once
 /// \file
-/// One placement interface (§4.4.2) over three solvers, each taking a StopCondition:
+/// One placement entry point (§4.4.2, the solver shape of core/common/solve_status.h) over three
+/// solvers, chosen by SolverOptions::kind:
 ///   - exhaustive: every placement of the g agents on the locations (with colocation, (n+|E|)^g
 ///     candidates); exact; reports every placement tied with the optimum;
 ///   - greedy: agents in ascending variance, each put where it lowers the cost most given the
@@ -33,6 +34,11 @@ struct SolverOptions {
   int k = 2;               ///< k-opt: most agents moved in one move (>= 1)
   std::vector<int> start;  ///< k-opt start (one location per agent); empty = the greedy placement
   std::size_t max_ties_listed = 64;  ///< exhaustive: how many tied optima to keep in `ties`
+
+  /// Field paths `solver.k` (>= 1), `solver.start[i]` (a location index >= 0),
+  /// `solver.max_ties_listed` (>= 1). The start's length and range are checked against the
+  /// problem by Solve().
+  Validation Validate() const;
 };
 
 struct PlacementResult : SolveSummary {
@@ -45,15 +51,16 @@ struct PlacementResult : SolveSummary {
   std::uint64_t tie_count = 0;
 };
 
-/// Validates, builds the evaluator and runs the chosen solver.
-PlacementResult SolvePlacement(const PlacementProblem& problem, const SolverOptions& options,
-                               const StopCondition& stop);
+/// Validates the problem and the options, builds the evaluator and runs the chosen solver.
+/// Status: kOptimal (exhaustive, complete; stats.proven_bound = the optimal cost), kFeasible
+/// (greedy, k-opt), kStopped (best so far, if any), kInvalid. `progress` gets the placements
+/// evaluated, every 4096 of them.
+PlacementResult Solve(const PlacementProblem& problem, const SolverOptions& options,
+                      const StopCondition& stop = {}, const ProgressFn& progress = {});
 
-/// The solvers on a prebuilt evaluator (used by the Monte Carlo study to share one model).
-PlacementResult SolveExhaustive(const PlacementEvaluator& ev, const StopCondition& stop,
-                                std::size_t max_ties_listed = 64);
-PlacementResult SolveGreedy(const PlacementEvaluator& ev, const StopCondition& stop);
-PlacementResult SolveKOpt(const PlacementEvaluator& ev, std::vector<int> start, int k,
-                          const StopCondition& stop);
+/// The same on a prebuilt evaluator of a valid problem (the Monte Carlo study shares one model
+/// across solves); the options are validated.
+PlacementResult Solve(const PlacementEvaluator& ev, const SolverOptions& options,
+                      const StopCondition& stop = {}, const ProgressFn& progress = {});
 
 }  // namespace vigil::placement

@@ -129,7 +129,7 @@ StudyRun RunStudyInstance(const StudyConfig& config, std::uint64_t seed, std::ui
   for (std::size_t s = 0; s < 3; ++s) {
     problem.objective = objectives[s];
     ev[s] = std::make_unique<PlacementEvaluator>(problem);
-    out.placement[s] = SolveExhaustive(*ev[s], StopCondition(), 1).assignment;
+    out.placement[s] = Solve(*ev[s], {.max_ties_listed = 1}).assignment;
   }
   out.pair = {Compare(out.placement[0], out.placement[1]),
               Compare(out.placement[0], out.placement[2]),

@@ -102,14 +102,14 @@ bool Better(const PursuitProblem& p, const TeamState& root, const Evaluation& a,
 
 }  // namespace
 
-PlanResult LocalSearch::Plan(const PursuitProblem& problem, const PlanRequest& request,
-                             const StopCondition& stop) const {
+PlanResult LocalSearch(const PursuitProblem& problem, const PlanRequest& request,
+                       std::uint64_t seed, const StopCondition& stop) {
   const auto start = std::chrono::steady_clock::now();
   PlanResult r;
   const InterceptionModel interception =
       BuildInterception(problem, request, stop, &r.intruder_paths);
   const Evaluator eval(problem, request.state, interception);
-  Rng rng = MakeRng(request.seed, 0x10ca15ea4c4ULL);
+  Rng rng = MakeRng(seed, 0x10ca15ea4c4ULL);
   std::vector<int> options;
   for (int i = 0; i < problem.stationary_count(); ++i) options.push_back(i);
   if (problem.FuelModelled()) options.push_back(problem.roads.base());
@@ -196,7 +196,6 @@ PlanResult LocalSearch::Plan(const PursuitProblem& problem, const PlanRequest& r
     r.status = stopped ? SolveStatus::kStopped : SolveStatus::kFailed;
     r.message = "no feasible random sequence found";
   }
-  r.stats.bound = r.cost;
   r.stats.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;

@@ -13,11 +13,9 @@
 
 namespace vigil::pursuit {
 
-class LocalSearch final : public PursuitPlanner {
- public:
-  std::string name() const override { return "local"; }
-  PlanResult Plan(const PursuitProblem& problem, const PlanRequest& request,
-                  const StopCondition& stop) const override;
-};
+/// The planner behind pursuit::Solve with PlannerKind::kLocal (callers use Solve, which
+/// validates). `problem` and `request` must be valid; the random sequences come from `seed`.
+PlanResult LocalSearch(const PursuitProblem& problem, const PlanRequest& request,
+                       std::uint64_t seed, const StopCondition& stop);
 
 }  // namespace vigil::pursuit

@@ -23,8 +23,8 @@ constexpr std::size_t kMaxDepth = 100000;  // memory guard for absurd horizons
 
 }  // namespace
 
-PlanResult MobileAgentsAction::Plan(const PursuitProblem& problem, const PlanRequest& request,
-                                    const StopCondition& stop) const {
+PlanResult MobileAgentsAction(const PursuitProblem& problem, const PlanRequest& request,
+                              const StopCondition& stop) {
   const auto start = std::chrono::steady_clock::now();
   PlanResult r;
   const InterceptionModel interception =
@@ -141,8 +141,8 @@ PlanResult MobileAgentsAction::Plan(const PursuitProblem& problem, const PlanReq
   } else {
     r.status = SolveStatus::kOptimal;
     r.message = "exhaustive search over t_search completed";
+    r.stats.proven_bound = r.cost;
   }
-  r.stats.bound = r.cost;
   r.stats.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;

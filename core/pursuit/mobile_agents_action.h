@@ -14,11 +14,9 @@
 
 namespace vigil::pursuit {
 
-class MobileAgentsAction final : public PursuitPlanner {
- public:
-  std::string name() const override { return "action"; }
-  PlanResult Plan(const PursuitProblem& problem, const PlanRequest& request,
-                  const StopCondition& stop) const override;
-};
+/// The planner behind pursuit::Solve with PlannerKind::kAction (callers use Solve, which
+/// validates). `problem` and `request` must be valid.
+PlanResult MobileAgentsAction(const PursuitProblem& problem, const PlanRequest& request,
+                              const StopCondition& stop);
 
 }  // namespace vigil::pursuit

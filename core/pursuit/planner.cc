@@ -8,9 +8,59 @@
 
 namespace vigil::pursuit {
 
-std::unique_ptr<PursuitPlanner> MakePlanner(PlannerKind kind) {
-  if (kind == PlannerKind::kLocal) return std::make_unique<LocalSearch>();
-  return std::make_unique<MobileAgentsAction>();
+Validation PlanProblem::Validate() const {
+  if (auto e = problem.Validate()) return e;
+  const TeamState& s = request.state;
+  if (static_cast<int>(s.agents.size()) != problem.agent_count()) {
+    return FieldError{"request.state.agents",
+                      "one state per mobile agent (" + std::to_string(problem.agent_count()) + ")",
+                      std::to_string(s.agents.size())};
+  }
+  if (static_cast<int>(s.slack.size()) != problem.stationary_count()) {
+    return FieldError{
+        "request.state.slack",
+        "one slack per stationary agent (" + std::to_string(problem.stationary_count()) + ")",
+        std::to_string(s.slack.size())};
+  }
+  const int nodes = problem.roads.node_count();
+  for (std::size_t j = 0; j < s.agents.size(); ++j) {
+    if (s.agents[j].node < 0 || s.agents[j].node >= nodes) {
+      return FieldError{FieldPath("request.state.agents", j, "node"),
+                        "a node index in [0, " + std::to_string(nodes) + ")",
+                        std::to_string(s.agents[j].node)};
+    }
+  }
+  if (request.latest.node >= nodes) {
+    return FieldError{"request.latest.node", "a node index < " + std::to_string(nodes) + " or -1",
+                      std::to_string(request.latest.node)};
+  }
+  for (std::size_t q = 0; q < request.empty_queries.size(); ++q) {
+    const int node = request.empty_queries[q].node;
+    if (node < 0 || node >= nodes) {
+      return FieldError{FieldPath("request.empty_queries", q, "node"),
+                        "a node index in [0, " + std::to_string(nodes) + ")", std::to_string(node)};
+    }
+  }
+  return std::nullopt;
+}
+
+Validation PlanOptions::Validate() const {
+  if (planner != PlannerKind::kAction && planner != PlannerKind::kLocal) {
+    return FieldError{"pursuit.planner", "\"action\" or \"local\"",
+                      std::to_string(static_cast<int>(planner))};
+  }
+  return std::nullopt;
+}
+
+PlanResult Solve(const PlanProblem& problem, const PlanOptions& options, const StopCondition& stop,
+                 const ProgressFn& progress) {
+  PlanResult r;
+  if (r.RejectInvalid(problem.Validate()) || r.RejectInvalid(options.Validate())) return r;
+  r = options.planner == PlannerKind::kLocal
+          ? LocalSearch(problem.problem, problem.request, options.seed, stop)
+          : MobileAgentsAction(problem.problem, problem.request, stop);
+  if (progress) progress({r.stats.nodes_expanded, r.stats.nodes_expanded});
+  return r;
 }
 
 const char* PlannerName(PlannerKind kind) {

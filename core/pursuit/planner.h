@@ -1,11 +1,12 @@
 #pragma once
 /// \file
-/// The one planner interface of the pursuit problem: a knowledge snapshot in, the team's next
-/// action out. Both `mobileAgentsAction` (Algorithm 3.7) and `localSearch` (Algorithm 3.8) sit
-/// behind it, so the mission loop, the sweeps and the DDS planner process are planner-agnostic.
+/// The one planner entry point of the pursuit problem (the solver shape of
+/// core/common/solve_status.h): a knowledge snapshot in, the team's next action out. Both
+/// `mobileAgentsAction` (Algorithm 3.7) and `localSearch` (Algorithm 3.8) sit behind it, chosen by
+/// PlanOptions::planner, so the mission loop, the sweeps and the DDS planner process are
+/// planner-agnostic.
 
 #include <cstdint>
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -21,7 +22,26 @@ struct PlanRequest {
   TeamState state;
   Detection latest;
   std::vector<EmptyQuery> empty_queries;
-  std::uint64_t seed = 0;  ///< randomness of randomised planners (localSearch)
+};
+
+/// The problem of one decision: the pursuit problem and what the central authority knows now.
+/// Both are borrowed for the duration of the call.
+struct PlanProblem {
+  const PursuitProblem& problem;
+  const PlanRequest& request;
+
+  /// problem.Validate(), then the request against it (field paths under `request.`): one agent
+  /// state per mobile agent, one slack per stationary agent, detection and query nodes in range.
+  Validation Validate() const;
+};
+
+struct PlanOptions {
+  PlannerKind planner = PlannerKind::kAction;
+  std::uint64_t seed =
+      0;  ///< randomness of randomised planners (localSearch): same seed, same plan
+
+  /// `pursuit.planner` must name a planner.
+  Validation Validate() const;
 };
 
 struct PlanResult : SolveSummary {
@@ -32,18 +52,16 @@ struct PlanResult : SolveSummary {
   std::size_t intruder_paths = 0;  ///< |S| used
 };
 
-class PursuitPlanner {
- public:
-  virtual ~PursuitPlanner() = default;
-  virtual std::string name() const = 0;
-  /// Returns an action for every idle agent whatever the stop condition says: when it fires, the
-  /// best plan found so far (status kStopped).
-  virtual PlanResult Plan(const PursuitProblem& problem, const PlanRequest& request,
-                          const StopCondition& stop) const = 0;
-};
+/// Plans one decision with options.planner. Returns an action for every idle agent whatever the
+/// stop condition says: when it fires, the best plan found so far (status kStopped). kOptimal
+/// (mobileAgentsAction completed: stats.proven_bound = the cost, the least over every sequence
+/// within t_search), kFeasible (localSearch), kInfeasible / kFailed (no feasible sequence; idle
+/// agents loiter), kInvalid (no action). `progress` is called once, at the end, with the nodes
+/// expanded: a decision is short.
+PlanResult Solve(const PlanProblem& problem, const PlanOptions& options,
+                 const StopCondition& stop = {}, const ProgressFn& progress = {});
 
-/// "action" -> mobileAgentsAction, "local" -> localSearch.
-std::unique_ptr<PursuitPlanner> MakePlanner(PlannerKind kind);
+/// "action" (mobileAgentsAction) or "local" (localSearch).
 const char* PlannerName(PlannerKind kind);
 
 /// Paths (Algorithm 3.6) for a request, up to the end of the longest sequence the planners can

@@ -24,8 +24,7 @@ struct Frame {
 
 class Search {
  public:
-  Search(const VisitationProblem& p, const StopCondition& stop,
-         const ExactSolver::ProgressFn& progress)
+  Search(const VisitationProblem& p, const StopCondition& stop, const ProgressFn& progress)
       : n_(p.size()),
         r_(p.Deadlines()),
         t_(p.TravelTimes()),
@@ -80,8 +79,8 @@ class Search {
         ++stats.nodes_pruned;
         continue;
       }
-      if (++stats.nodes_expanded % ExactSolver::kProgressEvery == 0 && progress_) {
-        progress_(stats.nodes_expanded);
+      if (++stats.nodes_expanded % kExactProgressEvery == 0 && progress_) {
+        progress_({stats.nodes_expanded, 0});
       }
       const std::vector<double> child = y;
       Push(l, l, child.data());
@@ -148,7 +147,7 @@ class Search {
   Eigen::VectorXd r_;
   Eigen::MatrixXd t_;
   const StopCondition& stop_;
-  const ExactSolver::ProgressFn& progress_;
+  const ProgressFn& progress_;
   std::vector<Frame> frames_;
   std::vector<double> store_;              ///< Slack vectors of the frames, flat.
   std::vector<std::vector<double>> dead_;  ///< Per position: dead slack vectors, flat.
@@ -157,21 +156,17 @@ class Search {
 
 }  // namespace
 
-VisitationResult ExactSolver::Solve(const VisitationProblem& problem,
-                                    const StopCondition& stop) const {
+VisitationResult SolveExact(const VisitationProblem& problem, const StopCondition& stop,
+                            const ProgressFn& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   VisitationResult res;
-  res.solver = Name();
-  if (auto e = problem.Validate()) {
-    res.status = SolveStatus::kInvalid;
-    res.message = e->ToString();
-    return res;
-  }
+  res.solver = "exact";
+  if (res.RejectInvalid(problem.Validate())) return res;
   const int start = problem.StartIndex();
   res.start = start;
   res.initial_slack = problem.Deadlines();
   bool exhausted = true;
-  Search search(problem, stop, progress_);
+  Search search(problem, stop, progress);
   std::vector<int> segment = search.Run(start, res.stats, exhausted);
   auto finish = [&] {
     res.stats.wall_seconds =

@@ -21,31 +21,23 @@
 ///    (the travel times are Euclidean, so no detour is faster).
 
 #include <cstdint>
-#include <functional>
 
-#include "core/visitation/visitation_solver.h"
+#include "core/common/solve_status.h"
+#include "core/common/stop_condition.h"
+#include "core/visitation/visitation_problem.h"
+#include "core/visitation/visitation_result.h"
 
 namespace vigil::visitation {
 
-class ExactSolver : public VisitationSolver {
- public:
-  /// Called with the number of states expanded so far, every kProgressEvery states (long proofs
-  /// of infeasibility take millions); the caller shows progress, the core does no I/O.
-  using ProgressFn = std::function<void(std::uint64_t states)>;
-  static constexpr std::uint64_t kProgressEvery = 4096;
+/// `progress` is called with the states expanded so far every kExactProgressEvery states (long
+/// proofs of infeasibility take millions).
+inline constexpr std::uint64_t kExactProgressEvery = 4096;
 
-  ExactSolver() = default;
-  explicit ExactSolver(ProgressFn progress) : progress_(std::move(progress)) {}
-
-  std::string Name() const override { return "exact"; }
-  /// kOptimal with `regime` = {transient 0, the cycle from the start object} and `margin` = its
-  /// least slack in the periodic regime; `steps` = one pass of the cycle from x(0). kInfeasible
-  /// when the search is exhausted; kStopped when `stop` fired. stats: states expanded, pruned.
-  VisitationResult Solve(const VisitationProblem& problem,
-                         const StopCondition& stop) const override;
-
- private:
-  ProgressFn progress_;
-};
+/// The exact search (the building block of visitation::Solve, visitation_solver.h, which callers
+/// use). kOptimal with `regime` = {transient 0, the cycle from the start object} and `margin` = its
+/// least slack in the periodic regime; `steps` = one pass of the cycle from x(0). kInfeasible
+/// when the search is exhausted; kStopped when `stop` fired. stats: states expanded, pruned.
+VisitationResult SolveExact(const VisitationProblem& problem, const StopCondition& stop,
+                            const ProgressFn& progress = {});
 
 }  // namespace vigil::visitation

@@ -28,20 +28,20 @@ std::uint64_t StateHash(int at, std::uint64_t phase, const Eigen::VectorXd& x) {
   return h;
 }
 
+/// Steps between two progress reports.
+constexpr std::size_t kProgressEverySteps = 4096;
+
 /// The simulation loop shared by heuristics and cycle replays. `phase_of(step)` distinguishes
 /// states that look alike but lead to different futures (the position in a replayed cycle).
 VisitationResult Run(const VisitationProblem& problem, const std::string& name,
                      const Chooser& choose,
                      const std::function<std::uint64_t(std::size_t)>& phase_of,
-                     const SimulationOptions& options, const StopCondition& stop) {
+                     const SimulationOptions& options, const StopCondition& stop,
+                     const ProgressFn& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   VisitationResult res;
   res.solver = name;
-  if (auto e = problem.Validate()) {
-    res.status = SolveStatus::kInvalid;
-    res.message = e->ToString();
-    return res;
-  }
+  if (res.RejectInvalid(problem.Validate()) || res.RejectInvalid(options.Validate())) return res;
   const Eigen::VectorXd r = problem.Deadlines();
   const Eigen::MatrixXd travel = problem.TravelTimes();
   res.horizon = ResolveHorizon(problem, options);
@@ -86,6 +86,7 @@ VisitationResult Run(const VisitationProblem& problem, const std::string& name,
     rec.min_slack = out.min_arrival_slack;
     rec.slack = state.slack;
     res.steps.push_back(std::move(rec));
+    if (progress && res.steps.size() % kProgressEverySteps == 0) progress({res.steps.size(), 0});
     if (res.regime) continue;
     // Periodic regime: the post-visit state (position, slacks, phase) recurs exactly.
     auto& bucket = seen[StateHash(state.at, phase_of(k + 1), state.slack)];
@@ -156,12 +157,13 @@ double ResolveHorizon(const VisitationProblem& problem, const SimulationOptions&
   return 20.0 * r_max;
 }
 
-VisitationResult HeuristicSolver::Solve(const VisitationProblem& problem,
-                                        const StopCondition& stop) const {
+VisitationResult SolveHeuristic(const VisitationProblem& problem, const Heuristic& heuristic,
+                                const SimulationOptions& options, const StopCondition& stop,
+                                const ProgressFn& progress) {
   NextVisitQuery q;
   q.deadlines = problem.Deadlines();
   q.travel = problem.TravelTimes();
-  const Heuristic h = heuristic_;
+  const Heuristic h = heuristic;
   auto choose = [&](const SlackState& s, std::size_t, SolverStats& stats) -> std::optional<int> {
     q.slack = s.slack;
     q.current_object = s.at;
@@ -171,7 +173,8 @@ VisitationResult HeuristicSolver::Solve(const VisitationProblem& problem,
     return d.next;
   };
   return Run(
-      problem, Name(), choose, [](std::size_t) { return std::uint64_t{0}; }, options_, stop);
+      problem, heuristic.Name(), choose, [](std::size_t) { return std::uint64_t{0}; }, options,
+      stop, progress);
 }
 
 VisitationResult ReplayCycle(const VisitationProblem& problem, const std::vector<int>& cycle,
@@ -191,7 +194,7 @@ VisitationResult ReplayCycle(const VisitationProblem& problem, const std::vector
     return cycle[k % m];
   };
   auto phase = [m](std::size_t k) { return static_cast<std::uint64_t>(m == 0 ? 0 : k % m); };
-  return Run(problem, "cycle", choose, phase, options, stop);
+  return Run(problem, "cycle", choose, phase, options, stop, {});
 }
 
 }  // namespace vigil::visitation

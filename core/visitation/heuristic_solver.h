@@ -9,8 +9,12 @@
 #include <cstddef>
 #include <vector>
 
+#include "core/common/field_error.h"
+#include "core/common/solve_status.h"
+#include "core/common/stop_condition.h"
 #include "core/visitation/heuristic.h"
-#include "core/visitation/visitation_solver.h"
+#include "core/visitation/visitation_problem.h"
+#include "core/visitation/visitation_result.h"
 
 namespace vigil::visitation {
 
@@ -20,26 +24,21 @@ struct SimulationOptions {
   double horizon = 0;
   std::size_t max_steps = 1000000;  ///< Safety cap on the number of steps.
   bool stop_at_period = false;      ///< Stop as soon as the periodic regime is found.
+
+  /// Field paths under `simulation.`: a horizon >= 0 (not NaN), at least one step.
+  Validation Validate() const;
 };
 
 /// The longest simulation horizon `options` asks for on `problem` (resolves the default).
 double ResolveHorizon(const VisitationProblem& problem, const SimulationOptions& options);
 
-class HeuristicSolver : public VisitationSolver {
- public:
-  explicit HeuristicSolver(Heuristic heuristic, SimulationOptions options = {})
-      : heuristic_(heuristic), options_(options) {}
-  std::string Name() const override { return heuristic_.Name(); }
-  /// kFailed with `failure` at the first missed deadline; kFeasible otherwise (proven forever
-  /// when `regime` is set); kStopped when `stop` fired. stats.nodes_expanded sums the
-  /// lookahead nodes of every decision, nodes_pruned the subtrees cut.
-  VisitationResult Solve(const VisitationProblem& problem,
-                         const StopCondition& stop) const override;
-
- private:
-  Heuristic heuristic_;
-  SimulationOptions options_;
-};
+/// Runs `heuristic` (the building block of visitation::Solve, visitation_solver.h, which callers
+/// use). kFailed with `failure` at the first missed deadline; kFeasible otherwise (proven forever
+/// when `regime` is set); kStopped when `stop` fired. stats.nodes_expanded sums the lookahead
+/// nodes of every decision, nodes_pruned the subtrees cut. `progress` gets the steps simulated.
+VisitationResult SolveHeuristic(const VisitationProblem& problem, const Heuristic& heuristic,
+                                const SimulationOptions& options, const StopCondition& stop,
+                                const ProgressFn& progress = {});
 
 /// Replays the closed walk `cycle` (object indices; the last one is where the walk starts and
 /// ends, normally the start object) over and over from x(0), with the same bookkeeping as a

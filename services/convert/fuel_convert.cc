@@ -41,13 +41,15 @@ FuelScenario FuelScenarioFromProto(const pb::Scenario& s, const std::string& fil
                          "expected seconds >= 0, got " + PrintNumber(f.time_budget()));
   }
   out.time_budget = f.time_budget();
-  p.bounds.max_tours = f.max_tours();
-  p.bounds.max_tour_visits = f.max_tour_visits();
-  p.bounds.max_cycle_length = f.skip_cyclic_search()     ? 0
-                              : f.max_cycle_length() > 0 ? f.max_cycle_length()
-                                                         : p.objects.size() + p.depots.size() + 2;
-  p.bounds.lookahead = !f.seed_pruning_only();
+  fuel::SearchBounds& b = out.options;
+  b.max_tours = f.max_tours();
+  b.max_tour_visits = f.max_tour_visits();
+  b.max_cycle_length = f.skip_cyclic_search()     ? 0
+                       : f.max_cycle_length() > 0 ? f.max_cycle_length()
+                                                  : p.objects.size() + p.depots.size() + 2;
+  b.lookahead = !f.seed_pruning_only();
   if (auto e = p.Validate()) throw io::InputError(file, ToFileIndex(*e, sensors));
+  if (auto e = b.Validate()) throw io::InputError(file, *e);
   return out;
 }
 

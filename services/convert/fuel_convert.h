@@ -14,6 +14,7 @@ namespace vigil::convert {
 struct FuelScenario {
   std::string name;
   fuel::FuelProblem problem;
+  fuel::SearchBounds options;  ///< section `fuel`: the options of fuel::Solve
   double time_budget = 0.0;  ///< seconds, 0 = none (fuel.time_budget)
 };
 

@@ -62,23 +62,22 @@ void PursuitTeam::FillMetrics(PursuitMetrics* m) const {
 
 PursuitCoordinator::PursuitCoordinator(const PursuitProblem& problem,
                                        const PursuitMissionConfig& config)
-    : problem_(problem),
-      config_(config),
-      planner_(MakePlanner(config.planner)),
-      authority_(problem.stale_time) {}
+    : problem_(problem), config_(config), authority_(problem.stale_time) {}
 
 PlanResult PursuitCoordinator::Decide(const TeamState& state) {
   PlanRequest request;
   request.state = state;
   request.latest = authority_.latest();
   request.empty_queries = authority_.empty_queries();
-  request.seed = DeriveSeed(config_.seed, 0x9a11e5ULL + static_cast<std::uint64_t>(decisions_));
+  const PlanOptions options{
+      config_.planner,
+      DeriveSeed(config_.seed, 0x9a11e5ULL + static_cast<std::uint64_t>(decisions_))};
   ++decisions_;
   StopCondition stop;
   if (config_.planner_work_limit > 0) stop = StopCondition::AfterWork(config_.planner_work_limit);
   if (config_.planner_seconds > 0.0)
-    stop = stop.And(StopCondition::AfterSeconds(config_.planner_seconds));
-  return planner_->Plan(problem_, request, stop);
+    stop = StopCondition::AnyOf({stop, StopCondition::AfterSeconds(config_.planner_seconds)});
+  return Solve({problem_, request}, options, stop);
 }
 
 namespace {

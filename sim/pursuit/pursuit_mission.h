@@ -111,7 +111,6 @@ class PursuitCoordinator {
  private:
   const pursuit::PursuitProblem& problem_;
   PursuitMissionConfig config_;
-  std::unique_ptr<pursuit::PursuitPlanner> planner_;
   pursuit::CentralAuthority authority_;
   int decisions_ = 0;
 };

@@ -57,7 +57,6 @@ FuelProblem BenchInstance(std::size_t n, std::size_t q, double factor) {
   const double fuel = std::max(0.7 * round, 2.2 * reach);
   for (auto& o : p.objects) o.deadline = factor * round;
   p.vehicle = {1.0, fuel, 1.0, fuel};
-  p.bounds.max_cycle_length = 0;
   return p;
 }
 
@@ -66,17 +65,18 @@ FuelProblem BenchInstance(std::size_t n, std::size_t q, double factor) {
 FuelProblem FeasibleInstance(std::size_t n, std::size_t q) {
   for (double factor = 1.1;; factor += 0.05) {
     FuelProblem p = BenchInstance(n, q, factor);
-    if (Solve(p, StopCondition::AfterWork(2000000)).best_tour || factor > 3.0) return p;
+    if (Solve(p, {}, StopCondition::AfterWork(2000000)).best_tour || factor > 3.0) return p;
   }
 }
 
 void RunSearch(benchmark::State& state, bool lookahead) {
   FuelProblem p = FeasibleInstance(static_cast<std::size_t>(state.range(0)),
                                    static_cast<std::size_t>(state.range(1)));
-  p.bounds.lookahead = lookahead;
+  SearchBounds bounds;  // max_cycle_length 0: the tour search only
+  bounds.lookahead = lookahead;
   FuelResult r;
   for (auto _ : state) {
-    r = Solve(p, StopCondition());
+    r = Solve(p, bounds);
     benchmark::DoNotOptimize(r.tours.found);
   }
   state.counters["tours"] = static_cast<double>(r.tours.found);

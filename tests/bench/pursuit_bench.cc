@@ -6,8 +6,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "core/pursuit/local_search.h"
-#include "core/pursuit/mobile_agents_action.h"
+#include "core/pursuit/planner.h"
 #include "services/convert/pursuit_convert.h"
 
 namespace {
@@ -22,21 +21,19 @@ const vigil::convert::PursuitScenario& A2() {
   return sc;
 }
 
-template <class Planner>
-void Decide(benchmark::State& state) {
+void Decide(benchmark::State& state, PlannerKind planner) {
   PursuitProblem p = A2().problem;
   p.search_depth = 0.1 * static_cast<double>(state.range(0));
   PlanRequest req;
   req.state = InitialState(p);
   req.latest = {0, 0.0};
-  const Planner planner;
-  for (auto _ : state) benchmark::DoNotOptimize(planner.Plan(p, req, {}));
+  for (auto _ : state) benchmark::DoNotOptimize(Solve({p, req}, {.planner = planner}));
 }
 
-void BM_PursuitActionDecision(benchmark::State& state) { Decide<MobileAgentsAction>(state); }
+void BM_PursuitActionDecision(benchmark::State& state) { Decide(state, PlannerKind::kAction); }
 BENCHMARK(BM_PursuitActionDecision)->DenseRange(3, 15, 3)->Unit(benchmark::kMillisecond);
 
-void BM_PursuitLocalDecision(benchmark::State& state) { Decide<LocalSearch>(state); }
+void BM_PursuitLocalDecision(benchmark::State& state) { Decide(state, PlannerKind::kLocal); }
 BENCHMARK(BM_PursuitLocalDecision)->DenseRange(3, 15, 3)->Unit(benchmark::kMillisecond);
 
 }  // namespace

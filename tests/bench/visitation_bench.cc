@@ -4,9 +4,9 @@
 #include <benchmark/benchmark.h>
 
 #include "core/common/rng.h"
-#include "core/visitation/exact_search.h"
 #include "core/visitation/next_visit.h"
 #include "core/visitation/random_problem.h"
+#include "core/visitation/visitation_solver.h"
 
 namespace {
 
@@ -64,7 +64,7 @@ void BM_VisitationExact(benchmark::State& state) {
     feasible = 0;
     states = 0;
     for (const auto& p : problems) {
-      const VisitationResult r = ExactSolver().Solve(p, StopCondition());
+      const VisitationResult r = Solve(p, {.method = VisitationMethod::kExact});
       feasible += r.status == SolveStatus::kOptimal;
       states += r.stats.nodes_expanded;
     }

@@ -30,10 +30,26 @@ TEST(StopCondition, TimeBudgetEventuallyStops) {
 
 TEST(StopCondition, CancellationFlag) {
   std::atomic<bool> flag{false};
-  auto c = StopCondition::OnFlag(&flag).And(StopCondition::AfterWork(1000000));
+  auto c = StopCondition::AnyOf({StopCondition::OnFlag(&flag), StopCondition::AfterWork(1000000)});
   EXPECT_FALSE(c.ShouldStop());
   flag = true;
   EXPECT_TRUE(c.ShouldStop());
+}
+
+TEST(StopCondition, AnyOfKeepsEveryFlag) {
+  // The former `And` kept two flags and silently dropped a third.
+  std::atomic<bool> a{false}, b{false}, third{false};
+  const auto ab = StopCondition::AnyOf({StopCondition::OnFlag(&a), StopCondition::OnFlag(&b)});
+  const auto c = StopCondition::AnyOf({ab, StopCondition::OnFlag(&third)});
+  EXPECT_FALSE(c.ShouldStop());
+  third = true;
+  EXPECT_TRUE(c.ShouldStop());
+}
+
+TEST(StopCondition, AnyOfTakesTheSmallestWorkBudget) {
+  const auto c = StopCondition::AnyOf({StopCondition::AfterWork(10), StopCondition::AfterWork(3)});
+  EXPECT_FALSE(c.Charge(2));
+  EXPECT_TRUE(c.Charge(1));
 }
 
 TEST(StopCondition, CopiesShareTheWorkCounter) {

@@ -18,8 +18,9 @@ TEST(FuelProperties, RandomInstances) {
     FuelProblem p =
         testutil::RandomInstance(static_cast<std::uint64_t>(seed), 2 + seed % 3, 1 + seed % 2);
     ASSERT_FALSE(p.Validate().has_value()) << p.Validate()->ToString();
-    p.bounds.keep_tours = 100;
-    const FuelResult r = Solve(p, StopCondition::AfterWork(20000));
+    SearchBounds bounds = testutil::RandomInstanceBounds();
+    bounds.keep_tours = 100;
+    const FuelResult r = Solve(p, bounds, StopCondition::AfterWork(20000));
     SCOPED_TRACE("seed " + std::to_string(seed) + ": " + r.message);
     if (r.status == SolveStatus::kInfeasible) {
       EXPECT_FALSE(r.best_tour.has_value());
@@ -47,15 +48,15 @@ TEST(FuelProperties, RandomInstances) {
     if (r.status != SolveStatus::kStopped && !r.cycles.cut) {
       ++complete;
       // The cyclic search contains every tour of at most max_cycle_length visits as a rotation.
-      if (r.best_tour && r.best_tour->visits.size() <= p.bounds.max_cycle_length) {
+      if (r.best_tour && r.best_tour->visits.size() <= bounds.max_cycle_length) {
         ASSERT_TRUE(r.best_cycle.has_value());
         EXPECT_LE(r.best_cycle->cost_rate, r.best_tour->cost_rate + 1e-9);
       }
       // The seed's pruning alone (Algorithm 3.3) finds the same tours, exploring at least as many.
-      FuelProblem seed_only = p;
-      seed_only.bounds.lookahead = false;
-      seed_only.bounds.max_cycle_length = 0;
-      const FuelResult s = Solve(seed_only, StopCondition::AfterWork(200000));
+      SearchBounds seed_only = bounds;
+      seed_only.lookahead = false;
+      seed_only.max_cycle_length = 0;
+      const FuelResult s = Solve(p, seed_only, StopCondition::AfterWork(200000));
       if (s.status != SolveStatus::kStopped) {
         EXPECT_EQ(s.tours.found, r.tours.found);
         EXPECT_GE(s.tours.explored, r.tours.explored);
@@ -78,8 +79,9 @@ TEST(FuelProperties, CyclicScheduleCanBeatEveryTour) {
   p.objects = {{1, "S1", Point2(1, 7), 29.0}, {2, "S2", Point2(3, 6), 14.0}};
   p.depots = {{1, "D1", Point2(5, 1), 1.0}, {2, "D2", Point2(5, 8), 3.0}};
   p.vehicle = {1.0, 15.0, 1.0, 15.0};
-  p.bounds.max_cycle_length = 10;
-  const FuelResult r = Solve(p, StopCondition());
+  SearchBounds bounds;
+  bounds.max_cycle_length = 10;
+  const FuelResult r = Solve(p, bounds);
   ASSERT_EQ(r.status, SolveStatus::kOptimal) << r.message;
   ASSERT_TRUE(r.best_tour && r.best_cycle);
   EXPECT_TRUE(r.cycle_wins);

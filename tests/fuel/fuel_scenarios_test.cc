@@ -32,7 +32,7 @@ class ShippedScenario : public ::testing::TestWithParam<Expected> {};
 TEST_P(ShippedScenario, BestTourCostRateAndPurchasesMatchTheHandDerivation) {
   const Expected& e = GetParam();
   const auto sc = convert::LoadFuelScenario(vigil::test::SourcePath("sim/scenarios/" + e.file));
-  const FuelResult r = Solve(sc.problem, StopCondition());
+  const FuelResult r = Solve(sc.problem, sc.options);
   ASSERT_EQ(r.status, SolveStatus::kOptimal) << r.message;
   ASSERT_TRUE(r.best_tour.has_value());
   const PricedSchedule& t = *r.best_tour;
@@ -79,8 +79,8 @@ TEST(ShippedScenarioTies, TwoPricesTiesAreRotationsAndReversalsOfOneSchedule) {
   // docs/fuel.md: every tour of rate 4/3 is A-B-E-C-K read from another object or backwards.
   auto sc =
       convert::LoadFuelScenario(vigil::test::SourcePath("sim/scenarios/fuel-two-prices.json"));
-  sc.problem.bounds.keep_tours = 1000;
-  const FuelResult r = Solve(sc.problem, StopCondition());
+  sc.options.keep_tours = 1000;
+  const FuelResult r = Solve(sc.problem, sc.options);
   const std::vector<int> forward = {0, 1, 3, 2, 4}, backward = {0, 4, 2, 3, 1};
   int ties = 0;
   for (const auto& t : r.kept_tours) {
@@ -100,7 +100,7 @@ namespace {
 TEST(FuelStop, WorkBudgetCutsTheSearchAndKeepsTheBestSoFar) {
   const auto sc =
       convert::LoadFuelScenario(vigil::test::SourcePath("sim/scenarios/fuel-two-prices.json"));
-  const FuelResult r = Solve(sc.problem, StopCondition::AfterWork(120));
+  const FuelResult r = Solve(sc.problem, sc.options, StopCondition::AfterWork(120));
   EXPECT_EQ(r.status, SolveStatus::kStopped);
   EXPECT_TRUE(r.tours.cut);
   EXPECT_NE(r.message.find("search cut"), std::string::npos) << r.message;

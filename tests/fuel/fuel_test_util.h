@@ -26,13 +26,19 @@ inline FuelProblem RandomInstance(std::uint64_t seed, std::size_t n, std::size_t
   p.vehicle.consumption_rate = 0.5 + Uniform01(rng);
   p.vehicle.capacity = p.vehicle.consumption_rate * (8.0 + 22.0 * Uniform01(rng));
   p.vehicle.initial_fuel = p.vehicle.capacity;
-  p.bounds.max_tour_visits = 8;
-  p.bounds.max_cycle_length = 8;
   // Keep every depot within reach (Validate() rejects unreachable ones).
   for (auto& d : p.depots) {
     d.position = 0.5 * (d.position + p.objects[0].position);
   }
   return p;
+}
+
+/// The search bounds used with RandomInstance: tours and cyclic schedules of at most 8 visits.
+inline SearchBounds RandomInstanceBounds() {
+  SearchBounds b;
+  b.max_tour_visits = 8;
+  b.max_cycle_length = 8;
+  return b;
 }
 
 /// Two objects A(0,0), B(8,0) 8 apart and a depot D(4,3) 5 from each; deadlines 20, tank 12.

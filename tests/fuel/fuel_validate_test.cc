@@ -49,13 +49,13 @@ TEST(FuelValidate, NamesTheBadField) {
   ASSERT_TRUE(e.has_value());
   EXPECT_EQ(e->field, "depots[1].position");
   EXPECT_NE(e->expected.find("within the range"), std::string::npos) << e->ToString();
-  EXPECT_EQ(Solve(p, StopCondition()).status, SolveStatus::kInvalid);
+  EXPECT_EQ(Solve(p, {}).status, SolveStatus::kInvalid);
 }
 
 TEST(FuelValidate, ObjectFartherThanHalfTheEnduranceIsInfeasibleWithAReason) {
   auto p = testutil::TwoObjectsOneDepot();
   p.objects.push_back({3, "remote", Point2(3, 16), 100.0});  // 13.04 from D > 12 / 2
-  const FuelResult r = Solve(p, StopCondition());
+  const FuelResult r = Solve(p, {});
   EXPECT_EQ(r.status, SolveStatus::kInfeasible);
   EXPECT_NE(r.infeasible_reason.find("stationary[2] (remote)"), std::string::npos) << r.message;
   EXPECT_NE(r.infeasible_reason.find("half the endurance"), std::string::npos) << r.message;
@@ -64,7 +64,7 @@ TEST(FuelValidate, ObjectFartherThanHalfTheEnduranceIsInfeasibleWithAReason) {
 TEST(FuelValidate, DeadlineShorterThanAnyRoundTripIsInfeasibleWithAReason) {
   auto p = testutil::TwoObjectsOneDepot();
   p.objects[0].deadline = 9.0;  // nearest other location D is 5 away: round trip 10
-  const FuelResult r = Solve(p, StopCondition());
+  const FuelResult r = Solve(p, {});
   EXPECT_EQ(r.status, SolveStatus::kInfeasible);
   EXPECT_NE(r.infeasible_reason.find("stationary[0]"), std::string::npos) << r.message;
 }
@@ -73,7 +73,7 @@ TEST(FuelValidate, InfeasibleWithoutSimpleReasonSaysTheSearchWasExhausted) {
   auto p = testutil::TwoObjectsOneDepot();
   p.objects[0].deadline = 12.0;  // A needs a visit every 12, but A-D-B-A takes 18
   p.objects[1].deadline = 12.0;
-  const FuelResult r = Solve(p, StopCondition());
+  const FuelResult r = Solve(p, {});
   EXPECT_EQ(r.status, SolveStatus::kInfeasible);
   EXPECT_TRUE(r.infeasible_reason.empty());
   EXPECT_NE(r.message.find("no tour exists"), std::string::npos) << r.message;
@@ -123,9 +123,9 @@ TEST(FuelConvert, DefaultsInitialFuelAndCycleBound) {
       "ok.json", &s);
   const auto sc = convert::FuelScenarioFromProto(s, "ok.json");
   EXPECT_EQ(sc.problem.vehicle.initial_fuel, 20.0);
-  EXPECT_EQ(sc.problem.bounds.max_cycle_length, 1u + 1u + 2u);
+  EXPECT_EQ(sc.options.max_cycle_length, 1u + 1u + 2u);
   s.mutable_fuel()->set_skip_cyclic_search(true);
-  EXPECT_EQ(convert::FuelScenarioFromProto(s, "ok.json").problem.bounds.max_cycle_length, 0u);
+  EXPECT_EQ(convert::FuelScenarioFromProto(s, "ok.json").options.max_cycle_length, 0u);
 }
 
 }  // namespace

@@ -18,9 +18,8 @@ void FuzzOne(const std::uint8_t* data, std::size_t size) {
   try {
     io::ParseJsonMessage(json, "fuzz-input", &scenario);
     auto sc = convert::FuelScenarioFromProto(scenario, "fuzz-input");
-    sc.problem.bounds.max_cycle_length =
-        std::min<std::size_t>(sc.problem.bounds.max_cycle_length, 6);
-    (void)fuel::Solve(sc.problem, StopCondition::AfterWork(300));
+    sc.options.max_cycle_length = std::min<std::size_t>(sc.options.max_cycle_length, 6);
+    (void)fuel::Solve(sc.problem, sc.options, StopCondition::AfterWork(300));
   } catch (const io::InputError&) {
     // Expected for malformed or invalid input.
   }

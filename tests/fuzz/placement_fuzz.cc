@@ -20,7 +20,7 @@ void FuzzOne(const std::uint8_t* data, std::size_t size) {
       const auto in =
           convert::ToPlacementInput(graph, "fuzz-input", {}, e, placement::Objective::kPenalty);
       if (in.problem.graph.num_nodes > 12 || in.problem.NumAgents() > 4) return;
-      const auto r = placement::SolvePlacement(in.problem, {}, StopCondition::AfterWork(2000));
+      const auto r = placement::Solve(in.problem, {}, StopCondition::AfterWork(2000));
       if (!r.assignment.empty()) {
         convert::ToScenario(in, r.assignment, placement::LocationRecurrenceTimes(in.problem.graph));
       }

@@ -1,8 +1,7 @@
 // Fuzzes the visitation scenario path end to end: strict JSON -> conversion -> Validate, and for
 // inputs that pass, a short heuristic run and a budgeted exact search (weird but valid numbers
 // must not crash the core). Every input either runs or raises InputError.
-#include "core/visitation/exact_search.h"
-#include "core/visitation/heuristic_solver.h"
+#include "core/visitation/visitation_solver.h"
 #include "scenario.pb.h"
 #include "services/convert/visitation_convert.h"
 #include "services/io/input_error.h"
@@ -29,8 +28,10 @@ void FuzzOne(const std::uint8_t* data, std::size_t size) {
   o.max_steps = 200;
   visitation::Heuristic h = sc.heuristic;
   if (h.depth > 3) h.depth = 3;
-  (void)visitation::HeuristicSolver(h, o).Solve(sc.problem, StopCondition::AfterWork(20000));
-  (void)visitation::ExactSolver().Solve(sc.problem, StopCondition::AfterWork(500));
+  (void)visitation::Solve(sc.problem, {.heuristic = h, .simulation = o},
+                          StopCondition::AfterWork(20000));
+  (void)visitation::Solve(sc.problem, {.method = visitation::VisitationMethod::kExact},
+                          StopCondition::AfterWork(500));
 }
 
 }  // namespace vigil::fuzz

@@ -214,9 +214,9 @@ TEST(Theorem444, OneAgentFisherAndMisclassificationPlaceIdentically) {
   for (Estimator e : {Estimator::kMle, Estimator::kMap}) {
     for (std::uint64_t run = 0; run < 200; ++run) {
       PlacementProblem p = Random(3 + static_cast<int>(run % 3), 1, e, Objective::kFisher, run);
-      const auto f = SolvePlacement(p, {}, StopCondition());
+      const auto f = Solve(p, {});
       p.objective = Objective::kMisclassification;
-      const auto m = SolvePlacement(p, {}, StopCondition());
+      const auto m = Solve(p, {});
       ASSERT_EQ(f.status, SolveStatus::kOptimal);
       // The theorem: the Fisher optimum is a misclassification optimum (within the tolerance);
       // the tie-break by information then makes the placements identical.
@@ -233,7 +233,7 @@ TEST(Fisher, MleStacksEveryAgentOnTheLargestPrior) {
     const PlacementProblem p =
         Random(3 + static_cast<int>(run % 2), g, Estimator::kMle, Objective::kFisher, run);
     const PlacementEvaluator ev(p);
-    const auto r = SolveExhaustive(ev, StopCondition());
+    const auto r = Solve(ev, {});
     const auto& rho = ev.priors();
     const int best = static_cast<int>(std::max_element(rho.begin(), rho.end()) - rho.begin());
     for (int l : r.assignment) EXPECT_EQ(l, best) << "run " << run;
@@ -247,7 +247,7 @@ double FisherOfSet(PlacementProblem p, std::uint32_t set) {
   for (int j = 0; j < p.NumAgents(); ++j)
     if (set & (1u << j)) v.push_back(p.variances[static_cast<std::size_t>(j)]);
   p.variances = v;
-  const auto r = SolvePlacement(p, {}, StopCondition());
+  const auto r = Solve(p, {});
   return r.value;
 }
 
@@ -278,8 +278,8 @@ TEST(Solvers, GreedyIsExactForFisherWithoutColocation) {
         Random(3 + static_cast<int>(run % 2), 1 + static_cast<int>(run % 3),
                run % 2 ? Estimator::kMap : Estimator::kMle, Objective::kFisher, run, false);
     const PlacementEvaluator ev(p);
-    const auto ex = SolveExhaustive(ev, StopCondition());
-    const auto gr = SolveGreedy(ev, StopCondition());
+    const auto ex = Solve(ev, {});
+    const auto gr = Solve(ev, {.kind = SolverKind::kGreedy});
     EXPECT_TRUE(ev.Tied(ex.cost, gr.cost)) << "run " << run;
   }
 }
@@ -292,10 +292,10 @@ TEST(Solvers, ExhaustiveIsOptimalAndKOptFromGreedyUsuallyReachesIt) {
           Random(3 + static_cast<int>(run % 2), 2 + static_cast<int>(run % 2),
                  run % 3 ? Estimator::kMap : Estimator::kMle, o, run);
       const PlacementEvaluator ev(p);
-      const auto ex = SolveExhaustive(ev, StopCondition());
-      const auto gr = SolveGreedy(ev, StopCondition());
-      const auto k1 = SolveKOpt(ev, gr.assignment, 1, StopCondition());
-      const auto k2 = SolveKOpt(ev, gr.assignment, 2, StopCondition());
+      const auto ex = Solve(ev, {});
+      const auto gr = Solve(ev, {.kind = SolverKind::kGreedy});
+      const auto k1 = Solve(ev, {.kind = SolverKind::kKOpt, .k = 1, .start = gr.assignment});
+      const auto k2 = Solve(ev, {.kind = SolverKind::kKOpt, .k = 2, .start = gr.assignment});
       ASSERT_EQ(ex.status, SolveStatus::kOptimal);
       EXPECT_NEAR(ex.cost, ev.Cost(ex.assignment), 1e-12);
       for (const auto* r : {&gr, &k1, &k2}) {
@@ -317,7 +317,7 @@ TEST(Solvers, ExhaustiveIsOptimalAndKOptFromGreedyUsuallyReachesIt) {
 TEST(Solvers, TiesAreReportedAndBrokenLexicographically) {
   PlacementProblem p = Random(3, 2, Estimator::kMap, Objective::kFisher, 1, false);
   p.variances = {10.0, 10.0};  // identical agents: every optimum has a mirror image
-  const auto r = SolvePlacement(p, {}, StopCondition());
+  const auto r = Solve(p, {});
   ASSERT_EQ(r.status, SolveStatus::kOptimal);
   EXPECT_EQ(r.tie_count, 2u);
   ASSERT_EQ(r.ties.size(), 2u);
@@ -328,7 +328,7 @@ TEST(Solvers, TiesAreReportedAndBrokenLexicographically) {
 
 TEST(Solvers, StopConditionEndsExhaustiveSearch) {
   const PlacementProblem p = Random(4, 3, Estimator::kMle, Objective::kPenalty, 2);
-  const auto r = SolvePlacement(p, {}, StopCondition::AfterWork(512));
+  const auto r = Solve(p, {}, StopCondition::AfterWork(512));
   EXPECT_EQ(r.status, SolveStatus::kStopped);
   EXPECT_FALSE(r.assignment.empty());
   EXPECT_LT(r.stats.nodes_expanded, 4096u);

@@ -6,8 +6,7 @@
 
 #include "core/pursuit/central_authority.h"
 #include "core/pursuit/intruder_truth.h"
-#include "core/pursuit/local_search.h"
-#include "core/pursuit/mobile_agents_action.h"
+#include "core/pursuit/planner.h"
 #include "tests/pursuit/pursuit_fixtures.h"
 
 namespace vigil::pursuit {
@@ -79,12 +78,12 @@ TEST(MobileAgentsAction, PruningKeepsTheOptimum) {
   std::size_t n_paths = 0;
   const InterceptionModel im = BuildInterception(p, req, {}, &n_paths);
   EXPECT_GT(n_paths, 0u);
-  const PlanResult r = MobileAgentsAction().Plan(p, req, {});
+  const PlanResult r = Solve({p, req}, {}, {});
   EXPECT_EQ(r.status, SolveStatus::kOptimal);
   EXPECT_NEAR(r.cost, BruteForce(p, req.state, im, p.search_depth), 1e-9);
   EXPECT_GT(r.stats.nodes_pruned, 0u);
   // localSearch explores a subset of the same sequences: never below the optimum.
-  const PlanResult l = LocalSearch().Plan(p, req, {});
+  const PlanResult l = Solve({p, req}, {.planner = PlannerKind::kLocal}, {});
   EXPECT_TRUE(l.HasAnswer());
   EXPECT_GE(l.cost, r.cost - 1e-9);
 }
@@ -98,10 +97,10 @@ TEST(MobileAgentsAction, TiesBrokenByTheSmallestFirstAction) {
   req.state = InitialState(p);
   req.state.agents[0] = {0, 0.0, false, 0.0};
   req.state.slack = {5.0, 0.1, 5.0, 0.1};
-  const PlanResult r = MobileAgentsAction().Plan(p, req, {});
+  const PlanResult r = Solve({p, req}, {}, {});
   ASSERT_EQ(r.action.size(), 1u);
   EXPECT_EQ(r.action[0], 1);
-  const PlanResult again = MobileAgentsAction().Plan(p, req, {});
+  const PlanResult again = Solve({p, req}, {}, {});
   EXPECT_EQ(again.action, r.action);
 }
 
@@ -115,11 +114,10 @@ TEST(MobileAgentsAction, EqualCostsGoToTheMostUrgentStationaryAgentNotTheLowestI
   req.state = InitialState(p);
   req.state.agents[0] = {0, 0.0, false, 0.0};
   req.state.slack = {5.0, 4.0, 2.0, 3.0};
-  const PlanResult a = MobileAgentsAction().Plan(p, req, {});
+  const PlanResult a = Solve({p, req}, {}, {});
   ASSERT_EQ(a.action.size(), 1u);
   EXPECT_EQ(a.action[0], 2);
-  req.seed = 3;
-  const PlanResult l = LocalSearch().Plan(p, req, {});
+  const PlanResult l = Solve({p, req}, {.planner = PlannerKind::kLocal, .seed = 3});
   ASSERT_EQ(l.action.size(), 1u);
   EXPECT_EQ(l.action[0], 2);
 }
@@ -131,7 +129,7 @@ TEST(MobileAgentsAction, HugeHorizonHonoursTheStopCondition) {
   req.state = InitialState(p);
   req.latest = {1, 0.0};
   p.paths.max_paths = 300;
-  const PlanResult r = MobileAgentsAction().Plan(p, req, StopCondition::AfterWork(800));
+  const PlanResult r = Solve({p, req}, {}, StopCondition::AfterWork(800));
   EXPECT_EQ(r.status, SolveStatus::kStopped);
   ASSERT_EQ(r.action.size(), 2u);
   for (int a : r.action) EXPECT_GE(a, 0);  // both agents were idle: both get a destination
@@ -146,7 +144,8 @@ TEST(LocalSearch, HugeHorizonHonoursTheStopCondition) {
   PlanRequest req;
   req.state = InitialState(p);
   req.latest = {1, 0.0};
-  const PlanResult r = LocalSearch().Plan(p, req, StopCondition::AfterWork(300));
+  const PlanResult r =
+      Solve({p, req}, {.planner = PlannerKind::kLocal}, StopCondition::AfterWork(300));
   EXPECT_EQ(r.status, SolveStatus::kStopped);
   ASSERT_EQ(r.action.size(), 2u);
   EXPECT_NE(r.action[0], r.action[1]);
@@ -157,9 +156,9 @@ TEST(LocalSearch, SameSeedSameAnswer) {
   PlanRequest req;
   req.state = InitialState(p);
   req.latest = {3, 0.0};
-  req.seed = 42;
-  const PlanResult a = LocalSearch().Plan(p, req, {});
-  const PlanResult b = LocalSearch().Plan(p, req, {});
+  const PlanOptions local{.planner = PlannerKind::kLocal, .seed = 42};
+  const PlanResult a = Solve({p, req}, local);
+  const PlanResult b = Solve({p, req}, local);
   EXPECT_EQ(a.action, b.action);
   EXPECT_DOUBLE_EQ(a.cost, b.cost);
 }

@@ -3,9 +3,8 @@
 // the exact search's cycles are genuine; branch and bound decides like full enumeration.
 #include <gtest/gtest.h>
 
-#include "core/visitation/exact_search.h"
-#include "core/visitation/heuristic_solver.h"
 #include "core/visitation/slack_dynamics.h"
+#include "core/visitation/visitation_solver.h"
 #include "tests/visitation/visitation_support.h"
 
 namespace vigil::visitation {
@@ -28,7 +27,7 @@ TEST(VisitationProperties, HeuristicsAndExactSearchAgree) {
     const int n = 3 + static_cast<int>(seed % 4);  // 3..6 objects
     const VisitationProblem p = RandomInstance(seed, n, 0.6, 1.6);
     ASSERT_FALSE(p.Validate().has_value());
-    const VisitationResult exact = ExactSolver().Solve(p, StopCondition());
+    const VisitationResult exact = Solve(p, {.method = VisitationMethod::kExact});
     ASSERT_TRUE(exact.status == SolveStatus::kOptimal || exact.status == SolveStatus::kInfeasible)
         << seed << ": " << exact.message;
     if (exact.status == SolveStatus::kOptimal) {
@@ -45,8 +44,7 @@ TEST(VisitationProperties, HeuristicsAndExactSearchAgree) {
     SimulationOptions o;
     o.horizon = 40 * p.MinDeadline();
     for (const auto& name : names) {
-      const VisitationResult r =
-          HeuristicSolver(*ParseHeuristic(name), o).Solve(p, StopCondition());
+      const VisitationResult r = Solve(p, {.heuristic = *ParseHeuristic(name), .simulation = o});
       if (r.status == SolveStatus::kFeasible) {
         ++heuristic_successes;
         EXPECT_GE(ReplayMargin(p, Visits(r)), -kSlackTolerance) << seed << " " << name;
@@ -79,8 +77,8 @@ TEST(VisitationProperties, PrunedLookaheadRunsLikeFullEnumeration) {
     for (const char* name : {"mm2", "ms2", "mm3", "ms3", "mm4", "ms4"}) {
       Heuristic pruned = *ParseHeuristic(name), full = pruned;
       full.prune = false;
-      const auto a = HeuristicSolver(pruned, o).Solve(p, StopCondition());
-      const auto b = HeuristicSolver(full, o).Solve(p, StopCondition());
+      const auto a = Solve(p, {.heuristic = pruned, .simulation = o});
+      const auto b = Solve(p, {.heuristic = full, .simulation = o});
       EXPECT_EQ(Visits(a), Visits(b)) << seed << " " << name;
       EXPECT_EQ(a.status, b.status);
       EXPECT_LE(a.stats.nodes_expanded, b.stats.nodes_expanded);

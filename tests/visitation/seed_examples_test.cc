@@ -1,8 +1,7 @@
 // The claims of seed §3.1.5-3.1.6 on the shipped scenarios of Table 3.1 (Figs. 3.1-3.4).
 #include <gtest/gtest.h>
 
-#include "core/visitation/exact_search.h"
-#include "core/visitation/heuristic_solver.h"
+#include "core/visitation/visitation_solver.h"
 #include "tests/visitation/visitation_support.h"
 
 namespace vigil::visitation {
@@ -13,7 +12,7 @@ using testing::ReplayMargin;
 using testing::Shipped;
 
 VisitationResult RunHeuristic(const std::string& scenario, const std::string& name) {
-  return HeuristicSolver(*ParseHeuristic(name)).Solve(Shipped(scenario), StopCondition());
+  return Solve(Shipped(scenario), {.heuristic = *ParseHeuristic(name)});
 }
 
 std::vector<int> Visits(const VisitationResult& r) {
@@ -75,14 +74,13 @@ TEST(SeedExamples, LiteralOneStepFormulasCannotReproduceFigure34) {
   // (3.13) printed literally (destination before its reset) is nearest neighbour and fails on C.
   Heuristic literal = *ParseHeuristic("mm1");
   literal.final_visit = FinalVisit::kBeforeReset;
-  EXPECT_EQ(HeuristicSolver(literal).Solve(Shipped("C"), StopCondition()).status,
-            SolveStatus::kFailed);
+  EXPECT_EQ(Solve(Shipped("C"), {.heuristic = literal}).status, SolveStatus::kFailed);
 }
 
 TEST(SeedExamples, ExactSearchFindsEveryExampleFeasible) {
   for (const char* name : {"A", "B", "C"}) {
     const VisitationProblem p = Shipped(name);
-    const auto r = ExactSolver().Solve(p, StopCondition());
+    const auto r = Solve(p, {.method = VisitationMethod::kExact});
     ASSERT_EQ(r.status, SolveStatus::kOptimal) << name << ": " << r.message;
     ASSERT_TRUE(r.regime.has_value());
     const auto& cycle = r.regime->cycle;

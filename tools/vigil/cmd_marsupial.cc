@@ -142,10 +142,9 @@ int Run(const std::vector<std::string>& args) {
   const MarsupialProblem& p = in.problem;
 
   Progress progress("marsupial starts", static_cast<std::uint64_t>(o.starts), quiet);
-  o.on_start_done = [&] { progress.Add(); };
   const StopCondition stop =
       time_limit > 0 ? StopCondition::AfterSeconds(time_limit) : StopCondition();
-  const MarsupialResult r = Solve(p, o, stop);
+  const MarsupialResult r = Solve(p, o, stop, [&](const SolveProgress&) { progress.Add(); });
   progress.Finish();
 
   const double rho_c = p.CostPerInformation(p.carrier), rho_p = p.CostPerInformation(p.passenger);

@@ -253,7 +253,7 @@ int RunPlace(const std::vector<std::string>& args) {
     SolverOptions options;
     options.kind = kind;
     options.k = k;
-    s.result = SolvePlacement(s.input.problem, options, stop);
+    s.result = Solve(s.input.problem, options, stop);
     if (s.result.status == SolveStatus::kInvalid) throw std::runtime_error(s.result.message);
     const PlacementEvaluator ev(s.input.problem);
     s.priors = ev.priors();

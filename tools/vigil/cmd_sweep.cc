@@ -13,7 +13,7 @@
 #include <sstream>
 #include <thread>
 
-#include "core/pursuit/mobile_agents_action.h"
+#include "core/pursuit/planner.h"
 #include "services/convert/pursuit_convert.h"
 #include "services/io/input_error.h"
 #include "services/io/json_message.h"
@@ -413,8 +413,8 @@ int Bench(const std::vector<std::string>& args) {
   for (double d = 0.1;; d += 0.1) {
     auto problem = sc.problem;
     problem.search_depth = d;
-    const auto r =
-        pursuit::MobileAgentsAction().Plan(problem, request, StopCondition::AfterSeconds(budget));
+    const auto r = pursuit::Solve({problem, request}, {.planner = pursuit::PlannerKind::kAction},
+                                  StopCondition::AfterSeconds(budget));
     if (r.status != SolveStatus::kOptimal) break;
     deepest = d;
     deepest_s = r.stats.wall_seconds;

@@ -219,23 +219,20 @@ int RunTours(const std::vector<std::string>& args) {
   if (top < 0) throw cli::UsageError("--top: expected a count >= 0");
   auto sc = convert::LoadFuelScenario(scenario_path);
   FuelProblem& p = sc.problem;
-  if (ap.Given("max-tours")) p.bounds.max_tours = max_tours;
-  if (max_length >= 0) p.bounds.max_cycle_length = static_cast<std::size_t>(max_length);
-  if (seed_pruning) p.bounds.lookahead = false;
-  p.bounds.keep_tours = static_cast<std::size_t>(top);
-  if (auto e = p.Validate()) throw cli::UsageError("--max-length: " + e->ToString());
+  fuel::SearchBounds& bounds = sc.options;
+  if (ap.Given("max-tours")) bounds.max_tours = max_tours;
+  if (max_length >= 0) bounds.max_cycle_length = static_cast<std::size_t>(max_length);
+  if (seed_pruning) bounds.lookahead = false;
+  bounds.keep_tours = static_cast<std::size_t>(top);
+  if (auto e = bounds.Validate()) throw cli::UsageError("--max-length: " + e->ToString());
   if (budget < 0.0) budget = sc.time_budget;
   const StopCondition stop = budget > 0.0 ? StopCondition::AfterSeconds(budget) : StopCondition();
 
   Progress progress("partial schedules explored", 0, quiet);
-  std::uint64_t reported = 0;
-  const auto result =
-      fuel::Solve(p, stop, [&](const fuel::SearchCount& t, const fuel::SearchCount& c) {
-        const std::uint64_t now = t.explored + c.explored;
-        progress.Add(now - reported);
-        reported = now;
-      });
-  progress.Add(result.tours.explored + result.cycles.explored - reported);
+  const auto result = fuel::Solve(p, bounds, stop, [&](const SolveProgress& explored) {
+    progress.Add(explored.done - progress.done());
+  });
+  progress.Add(result.tours.explored + result.cycles.explored - progress.done());
   progress.Finish();
 
   std::cout << "scenario: " << (sc.name.empty() ? scenario_path : sc.name) << " (" << p.n()
@@ -255,7 +252,7 @@ int RunTours(const std::vector<std::string>& args) {
     PrintSchedule(p, *result.best_tour);
   }
   if (result.cycles.ran) {
-    std::cout << "general cyclic search (at most " << p.bounds.max_cycle_length
+    std::cout << "general cyclic search (at most " << bounds.max_cycle_length
               << " visits per period): " << result.cycles.found << " schedules, "
               << result.cycles.explored << " partial schedules explored"
               << (result.cycles.cut ? " (cut)" : "") << "\n";
@@ -300,7 +297,7 @@ int RunTours(const std::vector<std::string>& args) {
                           {"cut", pair->cut}};
       j[pair == &result.tours ? "tour_search" : "cyclic_search"] = c;
     }
-    j["cyclic_search"]["max_length"] = p.bounds.max_cycle_length;
+    j["cyclic_search"]["max_length"] = bounds.max_cycle_length;
     j["wall_seconds"] = result.stats.wall_seconds;
     j["infeasible_reason"] = result.infeasible_reason;
     j["cycle_wins"] = result.cycle_wins;

@@ -8,8 +8,7 @@
 #include <memory>
 #include <sstream>
 
-#include "core/visitation/exact_search.h"
-#include "core/visitation/heuristic_solver.h"
+#include "core/visitation/visitation_solver.h"
 #include "services/convert/visitation_convert.h"
 #include "tools/common/cli.h"
 #include "tools/common/output.h"
@@ -230,15 +229,19 @@ int RunVisit(const std::vector<std::string>& args) {
     const StopCondition interrupt = StopCondition::OnFlag(&g_interrupted);
     if (o.exact) {
       const StopCondition stop =
-          sc.exact_time_limit > 0 ? StopCondition::AfterSeconds(sc.exact_time_limit).And(interrupt)
-                                  : interrupt;
+          sc.exact_time_limit > 0
+              ? StopCondition::AnyOf({StopCondition::AfterSeconds(sc.exact_time_limit), interrupt})
+              : interrupt;
       // Shown only once the search is long (the first callback comes after 4096 states).
       std::unique_ptr<Progress> progress;
-      visitation::ExactSolver solver([&](std::uint64_t states) {
-        if (!progress) progress = std::make_unique<Progress>("exact search: states", 0, o.quiet);
-        progress->Add(states - progress->done());
-      });
-      exact = solver.Solve(p, stop);
+      exact = visitation::Solve(p, {.method = visitation::VisitationMethod::kExact}, stop,
+                                [&](const SolveProgress& states) {
+                                  if (!progress) {
+                                    progress = std::make_unique<Progress>("exact search: states", 0,
+                                                                          o.quiet);
+                                  }
+                                  progress->Add(states.done - progress->done());
+                                });
       if (progress) progress->Finish();
       if (exact.status == SolveStatus::kOptimal) {
         result = visitation::ReplayCycle(p, exact.regime->cycle, sim, interrupt);
@@ -247,7 +250,7 @@ int RunVisit(const std::vector<std::string>& args) {
       }
       result.solver = "exact";
     } else {
-      result = visitation::HeuristicSolver(sc.heuristic, sim).Solve(p, interrupt);
+      result = visitation::Solve(p, {.heuristic = sc.heuristic, .simulation = sim}, interrupt);
     }
   }
   if (g_interrupted) {
