@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/monte_carlo.h"
+
 namespace vigil::sim {
 
 using namespace vigil::pursuit;
@@ -79,17 +81,6 @@ PlanResult PursuitCoordinator::Decide(const TeamState& state) {
     stop = StopCondition::AnyOf({stop, StopCondition::AfterSeconds(config_.planner_seconds)});
   return Solve({problem_, request}, options, stop);
 }
-
-namespace {
-double Quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const double pos = q * static_cast<double>(v.size() - 1);
-  const auto lo = static_cast<std::size_t>(std::floor(pos));
-  const auto hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
-}
-}  // namespace
 
 PursuitMissionResult RunPursuitMission(const PursuitProblem& problem,
                                        const PursuitMissionConfig& config) {

@@ -1,12 +1,13 @@
 #include "sim/pursuit/pursuit_sweep.h"
 
-#include <cmath>
-#include <thread>
+#include <algorithm>
+
+#include "sim/monte_carlo.h"
 
 namespace vigil::sim {
 
 std::uint64_t SweepRunSeed(std::uint64_t seed, int run) {
-  return DeriveSeed(seed, static_cast<std::uint64_t>(run));
+  return RunSeed(seed, static_cast<std::uint64_t>(run));
 }
 
 pursuit::PursuitProblem PointProblem(const pursuit::PursuitProblem& base, const SweepPoint& point) {
@@ -39,30 +40,20 @@ std::vector<SweepRow> RunSweep(const SweepSpec& spec, int threads,
     }
   }
   std::vector<SweepRow> rows(jobs.size());
-  std::vector<char> done(jobs.size(), 0);
-  std::atomic<std::size_t> next{0};
-  auto worker = [&]() {
-    for (;;) {
-      if (cancel != nullptr && cancel->load()) return;
-      const std::size_t k = next.fetch_add(1);
-      if (k >= jobs.size()) return;
-      const Job& job = jobs[k];
-      PursuitMissionConfig config;
-      config.planner = spec.planner;
-      config.seed = SweepRunSeed(spec.seed, job.run);
-      config.planner_work_limit = spec.planner_work_limit;
-      config.planner_seconds = spec.planner_seconds;
-      const auto result = RunPursuitMission(problems[static_cast<std::size_t>(job.point)], config);
-      rows[k] = {points[static_cast<std::size_t>(job.point)], job.run, config.seed, result.metrics};
-      done[k] = 1;
-      if (on_done) on_done();
-    }
-  };
-  const int n = std::max(1, threads);
-  std::vector<std::thread> pool;
-  for (int t = 1; t < n; ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
+  MonteCarloOptions options;
+  options.threads = threads;
+  options.cancel = cancel;
+  if (on_done) options.on_done = [&](std::size_t) { on_done(); };
+  const std::vector<char> done = ParallelFor(jobs.size(), options, [&](std::size_t k, int) {
+    const Job& job = jobs[k];
+    PursuitMissionConfig config;
+    config.planner = spec.planner;
+    config.seed = SweepRunSeed(spec.seed, job.run);
+    config.planner_work_limit = spec.planner_work_limit;
+    config.planner_seconds = spec.planner_seconds;
+    const auto result = RunPursuitMission(problems[static_cast<std::size_t>(job.point)], config);
+    rows[k] = {points[static_cast<std::size_t>(job.point)], job.run, config.seed, result.metrics};
+  });
   std::vector<SweepRow> finished;
   for (std::size_t k = 0; k < rows.size(); ++k) {
     if (done[k]) finished.push_back(std::move(rows[k]));
@@ -86,17 +77,11 @@ std::vector<PointSummary> SummarizeSweep(const std::vector<SweepRow>& rows) {
     values[k].push_back(row.metrics.capture_index);
   }
   for (std::size_t k = 0; k < out.size(); ++k) {
-    const auto& v = values[k];
-    double mean = 0;
-    for (double x : v) mean += x;
-    mean /= static_cast<double>(v.size());
-    double var = 0;
-    for (double x : v) var += (x - mean) * (x - mean);
-    const double sd = v.size() > 1 ? std::sqrt(var / static_cast<double>(v.size() - 1)) : 0.0;
-    out[k].runs = static_cast<int>(v.size());
-    out[k].mean = mean;
-    out[k].sd = sd;
-    out[k].ci95 = 1.96 * sd / std::sqrt(static_cast<double>(v.size()));
+    const MeanEstimate e = EstimateMean(values[k]);
+    out[k].runs = e.n;
+    out[k].mean = e.mean;
+    out[k].sd = e.sd;
+    out[k].ci95 = e.ci95;
   }
   return out;
 }

@@ -17,6 +17,7 @@
 #include "services/convert/pursuit_convert.h"
 #include "services/io/input_error.h"
 #include "services/io/json_message.h"
+#include "sim/monte_carlo.h"
 #include "sim/pursuit/pursuit_sweep.h"
 #include "tools/common/cli.h"
 #include "tools/common/output.h"
@@ -348,15 +349,6 @@ int Replay(const std::vector<std::string>& args) {
   return 0;
 }
 
-double Percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const double pos = q * static_cast<double>(v.size() - 1);
-  const auto lo = static_cast<std::size_t>(pos);
-  const auto hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
-}
-
 // `vigil sweep bench`: planner time per decision against search depth (median, p95 over the
 // decisions of `runs` missions) for both planners, and the deepest exhaustive search within 1 s.
 int Bench(const std::vector<std::string>& args) {
@@ -392,8 +384,8 @@ int Bench(const std::vector<std::string>& args) {
         for (const auto& dec : sim::RunPursuitMission(problem, config).decisions)
           secs.push_back(dec.seconds);
       }
-      const double med = Percentile(secs, 0.5), p95 = Percentile(secs, 0.95),
-                   mx = Percentile(secs, 1.0);
+      const double med = sim::Quantile(secs, 0.5), p95 = sim::Quantile(secs, 0.95),
+                   mx = sim::Quantile(secs, 1.0);
       std::printf("%-8s %-7g %10.3f %10.3f %10.3f %9zu\n", planner, d, 1e3 * med, 1e3 * p95,
                   1e3 * mx, secs.size());
       rows.push_back({{"planner", planner},

@@ -2,16 +2,15 @@
 // spread over --jobs threads, printed beside the seed's numbers.
 #include "tools/vigil/place_study.h"
 
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
-#include <thread>
 
 #include "core/placement/study.h"
+#include "sim/placement/placement_study.h"
 #include "tools/common/cli.h"
 #include "tools/common/output.h"
 #include "tools/common/progress.h"
@@ -99,29 +98,6 @@ struct Row {
   StudyTally tally;
   double seconds = 0.0;
 };
-
-StudyTally RunRow(const StudyConfig& config, std::uint64_t seed, std::uint64_t runs, int jobs,
-                  Progress& progress) {
-  std::atomic<std::uint64_t> next{0};
-  std::vector<StudyTally> part(static_cast<std::size_t>(jobs));
-  constexpr std::uint64_t kChunk = 64;
-  auto work = [&](std::size_t w) {
-    for (;;) {
-      const std::uint64_t begin = next.fetch_add(kChunk);
-      if (begin >= runs) return;
-      const std::uint64_t end = std::min(runs, begin + kChunk);
-      for (std::uint64_t r = begin; r < end; ++r) part[w].Add(RunStudyInstance(config, seed, r));
-      progress.Add(end - begin);
-    }
-  };
-  std::vector<std::thread> threads;
-  for (int w = 1; w < jobs; ++w) threads.emplace_back(work, static_cast<std::size_t>(w));
-  work(0);
-  for (auto& t : threads) t.join();
-  StudyTally total;
-  for (const auto& p : part) total.Merge(p);
-  return total;
-}
 
 std::string Pct(std::uint64_t count, std::uint64_t total) {
   const Proportion p = ProportionOf(count, total);
@@ -301,12 +277,16 @@ int RunPlaceStudy(const std::vector<std::string>& args) {
     }
   }
   Progress progress("place study", runs * rows.size(), quiet);
+  sim::MonteCarloOptions options;
+  options.threads = jobs;
+  options.chunk = 64;
+  options.on_done = [&](std::size_t n) { progress.Add(n); };
   for (auto& r : rows) {
     const auto t0 = std::chrono::steady_clock::now();
     const std::uint64_t row_seed =
         DeriveSeed(seed, static_cast<std::uint64_t>(r.config.nodes * 100 + r.config.agents * 10 +
                                                     (r.config.estimator == kMle ? 0 : 1)));
-    r.tally = RunRow(r.config, row_seed, runs, jobs, progress);
+    r.tally = sim::RunPlacementStudy(r.config, row_seed, runs, options);
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
   progress.Finish();
