@@ -67,7 +67,7 @@ if(VIGIL_BUILD_BENCHMARKS)
 endif()
 
 # Fuzz targets (tests/fuzz/*_fuzz.cc) are built as plain executables that replay a seeded
-# corpus of mutated inputs; with clang and -DVIGIL_LIBFUZZER=ON they link libFuzzer instead.
+# corpus of mutated inputs (tests/fuzz/fuzz_driver.h); there is no libFuzzer build.
 file(GLOB _fuzz_srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/fuzz/*_fuzz.cc")
 foreach(src ${_fuzz_srcs})
   get_filename_component(name "${src}" NAME_WE)

@@ -1,10 +1,10 @@
 #pragma once
 /// \file
-/// A deterministic mutation fuzzer for the parsers (libFuzzer's entry point shape, so the same
-/// targets can be linked against libFuzzer with clang). Each target defines FuzzOne() and the seed
-/// corpus directory; the driver mutates seed inputs with a seeded generator for N iterations.
-/// A crash, an uncaught exception other than the documented error types, or a sanitizer report
-/// fails the test.
+/// A deterministic mutation fuzzer for the parsers. Each target defines FuzzOne() (libFuzzer's
+/// entry point shape: bytes in, nothing out) and the seed corpus directory; the driver mutates
+/// seed inputs with a seeded generator for N iterations. A crash or an uncaught exception other
+/// than the documented error types fails the test. No libFuzzer build and no sanitizer exist yet:
+/// the targets run in the ordinary build only.
 
 #include <cstddef>
 #include <cstdint>
