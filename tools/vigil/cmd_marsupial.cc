@@ -11,6 +11,7 @@
 #include "core/marsupial/marsupial_solver.h"
 #include "services/convert/marsupial_convert.h"
 #include "tools/common/cli.h"
+#include "tools/common/interrupt.h"
 #include "tools/common/output.h"
 #include "tools/common/plot.h"
 #include "tools/common/progress.h"
@@ -142,8 +143,9 @@ int Run(const std::vector<std::string>& args) {
   const MarsupialProblem& p = in.problem;
 
   Progress progress("marsupial starts", static_cast<std::uint64_t>(o.starts), quiet);
-  const StopCondition stop =
-      time_limit > 0 ? StopCondition::AfterSeconds(time_limit) : StopCondition();
+  const ScopedInterrupt ctrl_c;  // Ctrl-C: report the best start so far, exit 130
+  const StopCondition stop = StopCondition::AnyOf(
+      {time_limit > 0 ? StopCondition::AfterSeconds(time_limit) : StopCondition(), ctrl_c.stop()});
   const MarsupialResult r = Solve(p, o, stop, [&](const SolveProgress&) { progress.Add(); });
   progress.Finish();
 
@@ -244,6 +246,7 @@ int Run(const std::vector<std::string>& args) {
   doc["success"] = success;
   if (!json_path.empty()) out::WriteJson(json_path, doc);
   if (!plot_path.empty() && answer) Plot(plot_path, p, r);
+  if (ctrl_c.interrupted()) return kInterruptedExit;
   return r.status == SolveStatus::kInvalid ? 2
                                            : (answer || r.status == SolveStatus::kStopped ? 0 : 1);
 }

@@ -13,6 +13,7 @@
 #include "services/io/input_error.h"
 #include "services/io/json_message.h"
 #include "tools/common/cli.h"
+#include "tools/common/interrupt.h"
 #include "tools/common/output.h"
 #include "tools/common/plot.h"
 #include "tools/vigil/command.h"
@@ -246,10 +247,12 @@ int RunPlace(const std::vector<std::string>& args) {
 
   const pb::PlacementGraph file = convert::LoadPlacementGraph(graph_path);
   std::vector<Scheme> schemes;
+  const ScopedInterrupt ctrl_c;  // Ctrl-C: report the best placements so far, exit 130
   for (Objective o : objectives) {
     Scheme s{o, convert::ToPlacementInput(file, graph_path, agents, est, o), {}, {}, {}};
-    const StopCondition stop =
-        time_limit > 0 ? StopCondition::AfterSeconds(time_limit) : StopCondition();
+    const StopCondition stop = StopCondition::AnyOf(
+        {time_limit > 0 ? StopCondition::AfterSeconds(time_limit) : StopCondition(),
+         ctrl_c.stop()});
     SolverOptions options;
     options.kind = kind;
     options.k = k;
@@ -311,6 +314,7 @@ int RunPlace(const std::vector<std::string>& args) {
     for (const auto& s : schemes) doc["schemes"].push_back(SchemeJson(s, recurrence));
     out::WriteJson(json_path, doc);
   }
+  if (ctrl_c.interrupted()) return kInterruptedExit;
   return success ? 0 : 1;
 }
 

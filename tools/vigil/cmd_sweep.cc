@@ -2,10 +2,8 @@
 // cost configurations), `vigil sweep merge` (joins shard CSVs) and `vigil sweep replay` (one run
 // alone, by the seed printed in the CSV).
 #include <algorithm>
-#include <atomic>
-#include <csignal>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -20,6 +18,8 @@
 #include "sim/monte_carlo.h"
 #include "sim/pursuit/pursuit_sweep.h"
 #include "tools/common/cli.h"
+#include "tools/common/interrupt.h"
+#include "tools/common/number_format.h"
 #include "tools/common/output.h"
 #include "tools/common/plot.h"
 #include "tools/common/progress.h"
@@ -30,21 +30,10 @@ namespace {
 
 using sim::SweepRow;
 
-std::atomic<bool> g_interrupted{false};
-extern "C" void OnSigint(int) { g_interrupted.store(true); }
-
 const char* kHeader =
     "scenario,planner,depth,beta,gamma,run,seed,intruders,captured,lost,capture_index,"
     "missed_deadline_integral,idleness_mean,idleness_max,fuel_used,decisions,planner_median_s,"
     "planner_p95_s,planner_max_s,planner_stopped";
-
-std::string Num(double v) {
-  char b[64];
-  // Shortest of %.15g / %.17g that reads back exactly: merge recomputes summaries bit for bit.
-  std::snprintf(b, sizeof b, "%.15g", v);
-  if (std::strtod(b, nullptr) != v) std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
-}
 
 struct CsvRow {
   std::string scenario, planner;
@@ -57,13 +46,14 @@ std::string FormatRow(const CsvRow& c) {
   for (double v : m.idleness_mean) idle_mean += v / static_cast<double>(m.idleness_mean.size());
   for (double v : m.idleness_max) idle_max = std::max(idle_max, v);
   std::ostringstream s;
-  s << c.scenario << ',' << c.planner << ',' << Num(c.row.point.depth) << ','
-    << Num(c.row.point.beta) << ',' << Num(c.row.point.gamma) << ',' << c.row.run << ','
+  s << c.scenario << ',' << c.planner << ',' << ExactNum(c.row.point.depth) << ','
+    << ExactNum(c.row.point.beta) << ',' << ExactNum(c.row.point.gamma) << ',' << c.row.run << ','
     << c.row.seed << ',' << m.intruders << ',' << m.captured << ',' << m.lost << ','
-    << Num(m.capture_index) << ',' << Num(m.missed_deadline_integral) << ',' << Num(idle_mean)
-    << ',' << Num(idle_max) << ',' << Num(m.fuel_used) << ',' << m.decisions << ','
-    << Num(m.planner_seconds_median) << ',' << Num(m.planner_seconds_p95) << ','
-    << Num(m.planner_seconds_max) << ',' << m.planner_stopped;
+    << ExactNum(m.capture_index) << ',' << ExactNum(m.missed_deadline_integral) << ','
+    << ExactNum(idle_mean) << ',' << ExactNum(idle_max) << ',' << ExactNum(m.fuel_used) << ','
+    << m.decisions << ',' << ExactNum(m.planner_seconds_median) << ','
+    << ExactNum(m.planner_seconds_p95) << ',' << ExactNum(m.planner_seconds_max) << ','
+    << m.planner_stopped;
   return s.str();
 }
 
@@ -139,8 +129,9 @@ nlohmann::json WriteOutputs(const std::string& dir, std::vector<CsvRow> rows,
   nlohmann::json points = nlohmann::json::array();
   std::map<std::pair<double, double>, plot::Series> lines;
   for (const auto& p : summary) {
-    s += Num(p.point.depth) + "," + Num(p.point.beta) + "," + Num(p.point.gamma) + "," +
-         std::to_string(p.runs) + "," + Num(p.mean) + "," + Num(p.sd) + "," + Num(p.ci95) + "\n";
+    s += ExactNum(p.point.depth) + "," + ExactNum(p.point.beta) + "," + ExactNum(p.point.gamma) +
+         "," + std::to_string(p.runs) + "," + ExactNum(p.mean) + "," + ExactNum(p.sd) + "," +
+         ExactNum(p.ci95) + "\n";
     points.push_back({{"depth", p.point.depth},
                       {"beta", p.point.beta},
                       {"gamma", p.point.gamma},
@@ -149,7 +140,7 @@ nlohmann::json WriteOutputs(const std::string& dir, std::vector<CsvRow> rows,
                       {"sd", p.sd},
                       {"ci95", p.ci95}});
     auto& se = lines[{p.point.beta, p.point.gamma}];
-    se.title = "(beta, gamma) = (" + Num(p.point.beta) + ", " + Num(p.point.gamma) + ")";
+    se.title = "(beta, gamma) = (" + ExactNum(p.point.beta) + ", " + ExactNum(p.point.gamma) + ")";
     se.style = plot::Style::kErrorBars;
     se.x.push_back(p.point.depth);
     se.y.push_back(p.mean);
@@ -459,7 +450,7 @@ int RunSweepCommand(const std::vector<std::string>& args) {
   if (depths.empty())
     throw cli::UsageError("--depths: expected a comma-separated list of search depths > 0");
   for (double d : depths) {
-    if (!(d > 0)) throw cli::UsageError("--depths: every depth must be > 0, got " + Num(d));
+    if (!(d > 0)) throw cli::UsageError("--depths: every depth must be > 0, got " + ExactNum(d));
   }
   if (runs < 1) throw cli::UsageError("--runs: expected an integer >= 1");
   if (jobs < 1) throw cli::UsageError("--jobs: expected an integer >= 1");
@@ -489,16 +480,19 @@ int RunSweepCommand(const std::vector<std::string>& args) {
   const std::size_t all = depths.size() * spec.costs.size() * static_cast<std::size_t>(runs);
   const std::size_t mine =
       (all + static_cast<std::size_t>(shard_n - shard_k)) / static_cast<std::size_t>(shard_n);
-  std::signal(SIGINT, OnSigint);
   Progress progress("sweep " + Stem(scenario) + " " + planner, mine, quiet);
-  const auto rows = sim::RunSweep(
-      spec, jobs, [&] { progress.Add(); }, &g_interrupted);
-  progress.Finish();
-  std::signal(SIGINT, SIG_DFL);
-  if (g_interrupted.load()) {
-    std::cerr << "vigil sweep: interrupted after " << rows.size() << " of " << mine
-              << " runs; nothing written\n";
-    return 130;
+  std::vector<SweepRow> rows;
+  {
+    const ScopedInterrupt ctrl_c;
+    rows = sim::RunSweep(
+        spec, jobs, [&] { progress.Add(); }, ScopedInterrupt::flag());
+    progress.Finish();
+    if (ctrl_c.interrupted()) {
+      // A partial table would pass for a shard: nothing is written.
+      std::cerr << "vigil sweep: interrupted after " << rows.size() << " of " << mine
+                << " runs; nothing written\n";
+      return kInterruptedExit;
+    }
   }
   std::vector<CsvRow> csv;
   for (const auto& r : rows) csv.push_back({Stem(scenario), planner, r});

@@ -9,6 +9,8 @@
 #include "core/fuel/tour_search.h"
 #include "services/convert/fuel_convert.h"
 #include "tools/common/cli.h"
+#include "tools/common/interrupt.h"
+#include "tools/common/number_format.h"
 #include "tools/common/output.h"
 #include "tools/common/plot.h"
 #include "tools/common/progress.h"
@@ -24,12 +26,6 @@ std::string Route(const FuelProblem& p, const std::vector<int>& visits) {
   std::string s;
   for (int v : visits) s += p.Label(v) + " -> ";
   return s + p.Label(visits.front());
-}
-
-std::string Num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", std::abs(v) < 1e-12 ? 0.0 : v);
-  return buf;
 }
 
 nlohmann::json ScheduleJson(const FuelProblem& p, const PricedSchedule& s) {
@@ -226,7 +222,9 @@ int RunTours(const std::vector<std::string>& args) {
   bounds.keep_tours = static_cast<std::size_t>(top);
   if (auto e = bounds.Validate()) throw cli::UsageError("--max-length: " + e->ToString());
   if (budget < 0.0) budget = sc.time_budget;
-  const StopCondition stop = budget > 0.0 ? StopCondition::AfterSeconds(budget) : StopCondition();
+  const ScopedInterrupt ctrl_c;  // Ctrl-C: report the best schedule so far, exit 130
+  const StopCondition stop = StopCondition::AnyOf(
+      {budget > 0.0 ? StopCondition::AfterSeconds(budget) : StopCondition(), ctrl_c.stop()});
 
   Progress progress("partial schedules explored", 0, quiet);
   const auto result = fuel::Solve(p, bounds, stop, [&](const SolveProgress& explored) {
@@ -311,7 +309,7 @@ int RunTours(const std::vector<std::string>& args) {
     }
     out::WriteJson(json_path, j);
   }
-  return 0;
+  return ctrl_c.interrupted() ? kInterruptedExit : 0;
 }
 
 }  // namespace

@@ -1,9 +1,7 @@
 // `vigil visit`: persistent visitation of stationary objects by one agent (seed §3.1).
 // Runs a heuristic (EDF, k-step max-min / max-sum) or the exact feasibility search on a scenario,
 // prints the outcome, and writes the slack-time trace (CSV), a plot like Figs. 3.1-3.4 and JSON.
-#include <atomic>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <memory>
 #include <sstream>
@@ -11,6 +9,8 @@
 #include "core/visitation/visitation_solver.h"
 #include "services/convert/visitation_convert.h"
 #include "tools/common/cli.h"
+#include "tools/common/interrupt.h"
+#include "tools/common/number_format.h"
 #include "tools/common/output.h"
 #include "tools/common/plot.h"
 #include "tools/common/progress.h"
@@ -21,27 +21,6 @@ namespace {
 
 using visitation::VisitationProblem;
 using visitation::VisitationResult;
-
-std::atomic<bool> g_interrupted{false};
-void OnSignal(int) { g_interrupted = true; }
-
-/// SIGINT/SIGTERM set g_interrupted while alive (the solvers stop at their next poll).
-class InterruptGuard {
- public:
-  InterruptGuard() {
-    g_interrupted = false;
-    old_int_ = std::signal(SIGINT, OnSignal);
-    old_term_ = std::signal(SIGTERM, OnSignal);
-  }
-  ~InterruptGuard() {
-    std::signal(SIGINT, old_int_);
-    std::signal(SIGTERM, old_term_);
-  }
-
- private:
-  void (*old_int_)(int);
-  void (*old_term_)(int);
-};
 
 struct Options {
   std::string scenario, heuristic, csv, plot, json;
@@ -56,13 +35,6 @@ std::uint32_t Id(const VisitationProblem& p, int index) {
 std::string Ids(const VisitationProblem& p, const std::vector<int>& seq) {
   std::ostringstream s;
   for (std::size_t i = 0; i < seq.size(); ++i) s << (i ? " " : "") << Id(p, seq[i]);
-  return s.str();
-}
-
-std::string Num(double v, int precision = 6) {
-  std::ostringstream s;
-  s.precision(precision);
-  s << v;
   return s.str();
 }
 
@@ -224,9 +196,10 @@ int RunVisit(const std::vector<std::string>& args) {
   sim.horizon = sc.horizon;
 
   VisitationResult result, exact;
+  bool interrupted = false;
   {
-    InterruptGuard guard;
-    const StopCondition interrupt = StopCondition::OnFlag(&g_interrupted);
+    const ScopedInterrupt ctrl_c;
+    const StopCondition interrupt = ctrl_c.stop();
     if (o.exact) {
       const StopCondition stop =
           sc.exact_time_limit > 0
@@ -252,11 +225,9 @@ int RunVisit(const std::vector<std::string>& args) {
     } else {
       result = visitation::Solve(p, {.heuristic = sc.heuristic, .simulation = sim}, interrupt);
     }
+    interrupted = ctrl_c.interrupted();
   }
-  if (g_interrupted) {
-    std::fprintf(stderr, "vigil visit: interrupted; nothing written\n");
-    return 130;
-  }
+  if (interrupted) std::fprintf(stderr, "vigil visit: interrupted; reporting the run so far\n");
   const bool success = o.exact ? exact.status == SolveStatus::kOptimal : result.HasAnswer();
   const VisitationResult& head = o.exact ? exact : result;
   const double unit = p.MinDeadline();
@@ -358,7 +329,7 @@ int RunVisit(const std::vector<std::string>& args) {
                   {"wall_seconds", head.stats.wall_seconds}};
     out::WriteJson(o.json, j);
   }
-  return 0;
+  return interrupted ? kInterruptedExit : 0;
 }
 
 VIGIL_COMMAND("visit", "persistent visitation (seed §3.1): heuristics, exact search, slack plots",

@@ -12,6 +12,7 @@
 #include "core/placement/study.h"
 #include "sim/placement/placement_study.h"
 #include "tools/common/cli.h"
+#include "tools/common/interrupt.h"
 #include "tools/common/output.h"
 #include "tools/common/progress.h"
 
@@ -277,11 +278,14 @@ int RunPlaceStudy(const std::vector<std::string>& args) {
     }
   }
   Progress progress("place study", runs * rows.size(), quiet);
+  const ScopedInterrupt ctrl_c;  // Ctrl-C: print the runs so far, exit 130
   sim::MonteCarloOptions options;
   options.threads = jobs;
   options.chunk = 64;
+  options.cancel = ScopedInterrupt::flag();
   options.on_done = [&](std::size_t n) { progress.Add(n); };
   for (auto& r : rows) {
+    if (ctrl_c.interrupted()) break;
     const auto t0 = std::chrono::steady_clock::now();
     const std::uint64_t row_seed =
         DeriveSeed(seed, static_cast<std::uint64_t>(r.config.nodes * 100 + r.config.agents * 10 +
@@ -290,6 +294,10 @@ int RunPlaceStudy(const std::vector<std::string>& args) {
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
   progress.Finish();
+  if (ctrl_c.interrupted()) {
+    std::erase_if(rows, [](const Row& r) { return r.tally.runs == 0; });
+    std::fprintf(stderr, "vigil place study: interrupted; the tables hold the runs so far\n");
+  }
   PrintTables(rows);
   if (!csv_path.empty()) out::WriteText(csv_path, Csv(rows));
   if (!json_path.empty()) {
@@ -297,7 +305,7 @@ int RunPlaceStudy(const std::vector<std::string>& args) {
     for (const auto& r : rows) doc["rows"].push_back(RowJson(r));
     out::WriteJson(json_path, doc);
   }
-  return 0;
+  return ctrl_c.interrupted() ? kInterruptedExit : 0;
 }
 
 }  // namespace vigil::cmd
