@@ -1,10 +1,11 @@
 #include "core/visitation/next_visit.h"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <cstddef>
 #include <limits>
+
+#include "core/common/check.h"
 
 namespace vigil::visitation {
 namespace {
@@ -274,11 +275,10 @@ NextVisitDecision EarliestDeadline(const NextVisitQuery& q) {
 NextVisitDecision DecideNextVisit(const NextVisitQuery& query, const Heuristic& heuristic,
                                   const StopCondition& stop) {
   const auto n = query.slack.size();
-  assert(query.deadlines.size() == n && query.travel.rows() == n && query.travel.cols() == n);
-  assert(query.from_here.size() == 0 || query.from_here.size() == n);
-  assert(query.excluded.empty() || query.excluded.size() == static_cast<std::size_t>(n));
-  assert(query.current_object >= 0 || query.from_here.size() == n);
-  (void)n;
+  VIGIL_CHECK(query.deadlines.size() == n && query.travel.rows() == n && query.travel.cols() == n);
+  VIGIL_CHECK(query.from_here.size() == 0 || query.from_here.size() == n);
+  VIGIL_CHECK(query.excluded.empty() || query.excluded.size() == static_cast<std::size_t>(n));
+  VIGIL_CHECK(query.current_object >= 0 || query.from_here.size() == n);
   if (heuristic.kind == HeuristicKind::kEarliestDeadline) return EarliestDeadline(query);
   NextVisitDecision d = Lookahead(query, heuristic, stop).Run();
   if (!d.next && d.stopped) {

@@ -57,7 +57,8 @@ struct NextVisitDecision {
 
 /// Chooses the next object to visit under `heuristic` from the state in `query`.
 /// Precondition: sizes agree (slack, deadlines, travel n x n, from_here n or empty, excluded n or
-/// empty); violating it is a programming error (assert). With `heuristic.prune` the k-step search
+/// empty); violating it is a programming error and throws std::invalid_argument in every build
+/// (VIGIL_CHECK, core/common/check.h). With `heuristic.prune` the k-step search
 /// is branch and bound and returns exactly the decision full enumeration returns.
 NextVisitDecision DecideNextVisit(const NextVisitQuery& query, const Heuristic& heuristic,
                                   const StopCondition& stop = StopCondition());

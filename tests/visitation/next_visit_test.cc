@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <stdexcept>
 
 #include "core/common/geometry.h"
 #include "core/common/rng.h"
@@ -44,6 +45,12 @@ NextVisitQuery RandomQuery(std::uint64_t seed, int n, bool at_base) {
     q.slack(q.current_object) = q.deadlines(q.current_object);
   }
   return q;
+}
+
+TEST(DecideNextVisit, SizesThatDisagreeThrowInEveryBuild) {
+  NextVisitQuery q = RandomQuery(3, 4, false);
+  q.deadlines.conservativeResize(3);  // one deadline short
+  EXPECT_THROW(DecideNextVisit(q, *ParseHeuristic("mm2")), std::invalid_argument);
 }
 
 TEST(ParseHeuristic, NamesAndDepths) {
