@@ -49,7 +49,8 @@ bool StopCondition::ShouldStop() const {
   if (s.work.load(std::memory_order_relaxed) >= work_limit_) stop = true;
   if (!stop && deadline_ != Clock::time_point::max()) {
     // Reading the clock costs ~20 ns; solvers poll in tight loops, so sample it.
-    if ((s.polls.fetch_add(1, std::memory_order_relaxed) & 63u) == 0u && Clock::now() >= deadline_) {
+    if ((s.polls.fetch_add(1, std::memory_order_relaxed) & 63u) == 0u &&
+        Clock::now() >= deadline_) {
       stop = true;
     }
   }

@@ -19,8 +19,8 @@ struct ToPb {
   pb::Record* r;
   void operator()(const sim::Clock& c) const {
     auto* p = r->mutable_clock();
-    p->set_step(c.step), p->set_time(c.time), p->set_final(c.final), p->set_free_running(c.free_running),
-        p->set_end_reason(c.end_reason);
+    p->set_step(c.step), p->set_time(c.time), p->set_final(c.final),
+        p->set_free_running(c.free_running), p->set_end_reason(c.end_reason);
     PutCounts(c.expected, p->mutable_expected());
   }
   void operator()(const sim::StepDone& d) const {
@@ -78,8 +78,8 @@ bool FromRecord(const pb::Record& r, sim::Envelope* e) {
   switch (r.payload_case()) {
     case pb::Record::kClock: {
       const auto& p = r.clock();
-      e->payload =
-          sim::Clock{p.step(), p.time(), p.final(), p.free_running(), p.end_reason(), GetCounts(p.expected())};
+      e->payload = sim::Clock{p.step(),         p.time(),       p.final(),
+                              p.free_running(), p.end_reason(), GetCounts(p.expected())};
       return true;
     }
     case pb::Record::kStepDone: {

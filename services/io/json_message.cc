@@ -2,6 +2,7 @@
 
 #include <google/protobuf/util/json_util.h>
 
+#include <unistd.h>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -9,7 +10,6 @@
 #include <regex>
 #include <sstream>
 #include <system_error>
-#include <unistd.h>
 
 #include "services/io/input_error.h"
 
@@ -92,7 +92,8 @@ std::string ToJson(const google::protobuf::Message& msg) {
   options.always_print_primitive_fields = true;
   std::string out;
   const auto status = google::protobuf::util::MessageToJsonString(msg, &out, options);
-  if (!status.ok()) throw std::runtime_error("cannot print message: " + std::string(status.message()));
+  if (!status.ok())
+    throw std::runtime_error("cannot print message: " + std::string(status.message()));
   return out;
 }
 

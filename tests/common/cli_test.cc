@@ -91,8 +91,8 @@ TEST(ArgParser, HelpIsAnExceptionCarryingTheUsage) {
 }
 
 TEST(VigilCli, EverySubCommandAnswersHelpWithUsageAndExitZero) {
-  for (const char* cmd : {"visit", "tours", "place", "marsupial", "run", "launch", "record",
-                          "report", "sweep"}) {
+  for (const char* cmd :
+       {"visit", "tours", "place", "marsupial", "run", "launch", "record", "report", "sweep"}) {
     const auto r = test::RunVigil({cmd, "--help"});
     EXPECT_EQ(r.exit_code, 0) << cmd << ": " << r.err;
     EXPECT_NE(r.out.find("usage: vigil"), std::string::npos) << cmd << ": " << r.out;

@@ -18,11 +18,13 @@ namespace {
 TEST(ExternalAgent, JoinsACentralSetAsAgent2AndVisitsWhereThePlannerSendsIt) {
   test::ScratchDir dir("dds-external");
   const std::string profile = test::SourcePath("deploy/profiles/vigil.xml");
-  const auto bg = test::RunShell(
-      "{ " + std::string(VIGIL_CLI) + " launch " + test::SourcePath("sim/scenarios/visitation-team.json") +
-      " --variant central --domain 127 --mission-time 30 --discovery-timeout 90 --external agent/2 --out " + dir.path() +
-      " --profile " + profile + " > " + dir.File("launch.out") + " 2> " + dir.File("launch.err") +
-      "; echo $? > " + dir.File("launch.rc") + "; } & echo $!");
+  const auto bg = test::RunShell("{ " + std::string(VIGIL_CLI) + " launch " +
+                                 test::SourcePath("sim/scenarios/visitation-team.json") +
+                                 " --variant central --domain 127 --mission-time 30 "
+                                 "--discovery-timeout 90 --external agent/2 --out " +
+                                 dir.path() + " --profile " + profile + " > " +
+                                 dir.File("launch.out") + " 2> " + dir.File("launch.err") +
+                                 "; echo $? > " + dir.File("launch.rc") + "; } & echo $!");
   const int launcher = std::stoi(bg.out);
   const auto agent = test::RunShell(
       std::string(VIGIL_BINARY_DIR) +

@@ -13,9 +13,28 @@
 
 namespace {
 
-const char* kTokens[] = {"{", "}", "[", "]", ",", ":", "\"", "null", "true", "false", "-1", "0",
-                         "1e308", "-1e-308", "NaN", "\"\\u0000\"", "9999999999999999999", "[]",
-                         "{}", "\"x\"", "1.5", "-0"};
+const char* kTokens[] = {"{",
+                         "}",
+                         "[",
+                         "]",
+                         ",",
+                         ":",
+                         "\"",
+                         "null",
+                         "true",
+                         "false",
+                         "-1",
+                         "0",
+                         "1e308",
+                         "-1e-308",
+                         "NaN",
+                         "\"\\u0000\"",
+                         "9999999999999999999",
+                         "[]",
+                         "{}",
+                         "\"x\"",
+                         "1.5",
+                         "-0"};
 
 std::string Mutate(std::string s, std::mt19937_64& rng) {
   const int rounds = 1 + static_cast<int>(rng() % 4);
@@ -60,8 +79,10 @@ int main(int argc, char** argv) {
   unsigned long long seed = 1;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
-    if (a == "--iterations") iterations = std::atol(argv[i + 1]);
-    else if (a == "--seed") seed = std::strtoull(argv[i + 1], nullptr, 10);
+    if (a == "--iterations")
+      iterations = std::atol(argv[i + 1]);
+    else if (a == "--seed")
+      seed = std::strtoull(argv[i + 1], nullptr, 10);
   }
   std::vector<std::string> seeds;
   const std::filesystem::path dir = vigil::fuzz::SeedCorpusDir();

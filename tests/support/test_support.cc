@@ -1,13 +1,13 @@
 #include "tests/support/test_support.h"
 
+#include <sys/wait.h>
+#include <unistd.h>
 #include <atomic>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace vigil::test {
 
@@ -17,8 +17,8 @@ std::string SourcePath(const std::string& relative) {
 
 ScratchDir::ScratchDir(const std::string& tag) {
   static std::atomic<int> counter{0};
-  path_ = std::string(VIGIL_BINARY_DIR) + "/test-scratch/" + tag + "-" + std::to_string(::getpid()) +
-          "-" + std::to_string(counter++);
+  path_ = std::string(VIGIL_BINARY_DIR) + "/test-scratch/" + tag + "-" +
+          std::to_string(::getpid()) + "-" + std::to_string(counter++);
   std::filesystem::remove_all(path_);
   std::filesystem::create_directories(path_);
 }
@@ -32,8 +32,10 @@ namespace {
 std::string Quote(const std::string& s) {
   std::string out = "'";
   for (char c : s) {
-    if (c == '\'') out += "'\\''";
-    else out += c;
+    if (c == '\'')
+      out += "'\\''";
+    else
+      out += c;
   }
   return out + "'";
 }
@@ -42,8 +44,8 @@ std::string Quote(const std::string& s) {
 CommandResult RunShell(const std::string& command_line) {
   ScratchDir dir("cmd");
   const std::string out_path = dir.File("stdout"), err_path = dir.File("stderr");
-  const std::string full = "(" + command_line + ") >" + Quote(out_path) + " 2>" + Quote(err_path) +
-                           " </dev/null";
+  const std::string full =
+      "(" + command_line + ") >" + Quote(out_path) + " 2>" + Quote(err_path) + " </dev/null";
   CommandResult r;
   const int status = std::system(full.c_str());
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);

@@ -15,6 +15,8 @@ void WriteJson(const std::string& path, nlohmann::json doc) {
   io::WriteFileAtomic(path, doc.dump(2) + "\n");
 }
 
-void WriteText(const std::string& path, const std::string& text) { io::WriteFileAtomic(path, text); }
+void WriteText(const std::string& path, const std::string& text) {
+  io::WriteFileAtomic(path, text);
+}
 
 }  // namespace vigil::out

@@ -1,12 +1,12 @@
 #include "tools/common/plot.h"
 
+#include <unistd.h>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
-#include <unistd.h>
 
 namespace vigil::plot {
 
@@ -84,10 +84,14 @@ std::string Figure::Script(const std::string& output) const {
     s << (p.equal_axes ? "set size ratio -1\n" : "set size noratio\n");
     s << (p.log_y ? "set logscale y\n" : "unset logscale y\n");
     s << (p.legend == "off" ? std::string("unset key\n") : "set key " + p.legend + "\n");
-    if (p.xmin != p.xmax) s << "set xrange [" << p.xmin << ":" << p.xmax << "]\n";
-    else s << "set autoscale x\n";
-    if (p.ymin != p.ymax) s << "set yrange [" << p.ymin << ":" << p.ymax << "]\n";
-    else s << "set autoscale y\n";
+    if (p.xmin != p.xmax)
+      s << "set xrange [" << p.xmin << ":" << p.xmax << "]\n";
+    else
+      s << "set autoscale x\n";
+    if (p.ymin != p.ymax)
+      s << "set yrange [" << p.ymin << ":" << p.ymax << "]\n";
+    else
+      s << "set autoscale y\n";
     s << "plot ";
     if (p.series.empty()) s << "NaN notitle";
     for (std::size_t i = 0; i < p.series.size(); ++i) {
@@ -97,16 +101,31 @@ std::string Figure::Script(const std::string& output) const {
       if (!se.color.empty()) st << " lc rgb " << Quote(se.color);
       std::string lw = " lw " + std::to_string(se.width);
       std::string dash = se.dashed ? " dt 2" : "";
-      std::string pt = " pt " + std::to_string(se.point_type) + " ps " + std::to_string(se.point_size);
+      std::string pt =
+          " pt " + std::to_string(se.point_type) + " ps " + std::to_string(se.point_size);
       s << (i ? ", " : "") << data;
       switch (se.style) {
-        case Style::kLines: s << " using 1:2 with lines" << lw << dash; break;
-        case Style::kPoints: s << " using 1:2 with points" << pt; break;
-        case Style::kLinesPoints: s << " using 1:2 with linespoints" << lw << dash << pt; break;
-        case Style::kSteps: s << " using 1:2 with steps" << lw << dash; break;
-        case Style::kErrorBars: s << " using 1:2:3 with yerrorlines" << lw << dash << pt; break;
-        case Style::kLabels: s << " using 1:2:3 with labels offset 0.8,0.8 left"; break;
-        case Style::kVectors: s << " using 1:2:3:4 with vectors head filled" << lw << dash; break;
+        case Style::kLines:
+          s << " using 1:2 with lines" << lw << dash;
+          break;
+        case Style::kPoints:
+          s << " using 1:2 with points" << pt;
+          break;
+        case Style::kLinesPoints:
+          s << " using 1:2 with linespoints" << lw << dash << pt;
+          break;
+        case Style::kSteps:
+          s << " using 1:2 with steps" << lw << dash;
+          break;
+        case Style::kErrorBars:
+          s << " using 1:2:3 with yerrorlines" << lw << dash << pt;
+          break;
+        case Style::kLabels:
+          s << " using 1:2:3 with labels offset 0.8,0.8 left";
+          break;
+        case Style::kVectors:
+          s << " using 1:2:3:4 with vectors head filled" << lw << dash;
+          break;
       }
       s << st.str();
       s << (se.title.empty() ? " notitle" : " title " + Quote(se.title));
@@ -142,7 +161,9 @@ void Figure::Save(const std::string& path) const {
   if (rc != 0 || !std::filesystem::exists(tmp_out)) {
     std::remove(tmp_out.c_str());
     if (rc == 127 * 256 || said.find("not found") != std::string::npos) {
-      throw std::runtime_error(path + ": gnuplot is not installed (run deploy/setup.sh, or apt-get install gnuplot-nox)");
+      throw std::runtime_error(
+          path +
+          ": gnuplot is not installed (run deploy/setup.sh, or apt-get install gnuplot-nox)");
     }
     throw std::runtime_error(path + ": gnuplot failed: " + said);
   }

@@ -1,7 +1,7 @@
 #include "tools/common/progress.h"
 
-#include <cstdio>
 #include <unistd.h>
+#include <cstdio>
 
 namespace vigil {
 
@@ -46,7 +46,8 @@ void Progress::Print(bool final) {
     const double eta = rate > 0 ? static_cast<double>(total_ - std::min(d, total_)) / rate : 0.0;
     std::snprintf(line, sizeof line, "%s %llu/%llu (%3.0f%%) %.1f/s elapsed %.1fs ETA %.1fs",
                   label_.c_str(), static_cast<unsigned long long>(d),
-                  static_cast<unsigned long long>(total_), 100 * frac, rate, secs, final ? 0.0 : eta);
+                  static_cast<unsigned long long>(total_), 100 * frac, rate, secs,
+                  final ? 0.0 : eta);
   } else {
     std::snprintf(line, sizeof line, "%s %llu done %.1f/s elapsed %.1fs", label_.c_str(),
                   static_cast<unsigned long long>(d), rate, secs);
