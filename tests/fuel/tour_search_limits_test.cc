@@ -27,7 +27,7 @@ FuelProblem LongDeadlines() {
 
 TEST(TourSearchLimits, DeepSearchStopsOnATimeBudgetWithoutCrashing) {
   const auto t0 = std::chrono::steady_clock::now();
-  const auto r = Solve(LongDeadlines(), StopCondition::AfterSeconds(1.0));
+  const auto r = Solve(LongDeadlines(), SearchBounds{}, StopCondition::AfterSeconds(1.0));
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_EQ(r.status, SolveStatus::kStopped) << r.message;
   EXPECT_TRUE(r.tours.cut);
@@ -36,7 +36,7 @@ TEST(TourSearchLimits, DeepSearchStopsOnATimeBudgetWithoutCrashing) {
 }
 
 TEST(TourSearchLimits, DeepSearchStopsOnAWorkBudget) {
-  const auto r = Solve(LongDeadlines(), StopCondition::AfterWork(200000));
+  const auto r = Solve(LongDeadlines(), SearchBounds{}, StopCondition::AfterWork(200000));
   EXPECT_EQ(r.status, SolveStatus::kStopped) << r.message;
   EXPECT_LE(r.tours.explored, 200001u);
 }

@@ -10,6 +10,8 @@
 #include "core/fuel/tour_search.h"
 #include "services/convert/fuel_convert.h"
 #include "tools/common/cli.h"
+#include "tools/common/interrupt.h"
+#include "tools/common/number_format.h"
 #include "tools/common/output.h"
 #include "tools/common/plot.h"
 #include "tools/common/progress.h"
@@ -29,12 +31,6 @@ std::string Route(const FuelProblem& p, const std::vector<int>& visits) {
   std::string s;
   for (int v : visits) s += p.Label(v) + " -> ";
   return s + p.Label(visits.front());
-}
-
-std::string Num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", std::abs(v) < 1e-12 ? 0.0 : v);
-  return buf;
 }
 
 nlohmann::json ScheduleJson(const FuelProblem& p, const PricedSchedule& s) {
@@ -226,11 +222,12 @@ int RunTours(const std::vector<std::string>& args) {
   if (top < 0) throw cli::UsageError("--top: expected a count >= 0");
   auto sc = convert::LoadFuelScenario(scenario_path);
   FuelProblem& p = sc.problem;
-  if (ap.Given("max-tours")) p.bounds.max_tours = max_tours;
-  if (max_length >= 0) p.bounds.max_cycle_length = static_cast<std::size_t>(max_length);
-  if (seed_pruning) p.bounds.lookahead = false;
-  p.bounds.keep_tours = static_cast<std::size_t>(top);
-  if (auto e = p.Validate()) throw cli::UsageError("--max-length: " + e->ToString());
+  fuel::SearchBounds& bounds = sc.options;
+  if (ap.Given("max-tours")) bounds.max_tours = max_tours;
+  if (max_length >= 0) bounds.max_cycle_length = static_cast<std::size_t>(max_length);
+  if (seed_pruning) bounds.lookahead = false;
+  bounds.keep_tours = static_cast<std::size_t>(top);
+  if (auto e = bounds.Validate()) throw cli::UsageError("--max-length: " + e->ToString());
   if (ap.Given("time-budget") && !(budget >= 0.0 && std::isfinite(budget)))
     throw cli::UsageError("--time-budget: expected seconds >= 0 (0 = no limit), got " +
                           Num(budget));
@@ -241,17 +238,15 @@ int RunTours(const std::vector<std::string>& args) {
     budget = sc.time_budget > 0.0 ? sc.time_budget : kDefaultTimeBudget;
     budget_source = sc.time_budget > 0.0 ? "fuel.time_budget" : "default";
   }
-  const StopCondition stop = budget > 0.0 ? StopCondition::AfterSeconds(budget) : StopCondition();
+  const ScopedInterrupt ctrl_c;  // Ctrl-C: report the best schedule so far, exit 130
+  const StopCondition stop = StopCondition::AnyOf(
+      {budget > 0.0 ? StopCondition::AfterSeconds(budget) : StopCondition(), ctrl_c.stop()});
 
   Progress progress("partial schedules explored", 0, quiet);
-  std::uint64_t reported = 0;
-  const auto result =
-      fuel::Solve(p, stop, [&](const fuel::SearchCount& t, const fuel::SearchCount& c) {
-        const std::uint64_t now = t.explored + c.explored;
-        progress.Add(now - reported);
-        reported = now;
-      });
-  progress.Add(result.tours.explored + result.cycles.explored - reported);
+  const auto result = fuel::Solve(p, bounds, stop, [&](const SolveProgress& explored) {
+    progress.Add(explored.done - progress.done());
+  });
+  progress.Add(result.tours.explored + result.cycles.explored - progress.done());
   progress.Finish();
 
   std::cout << "scenario: " << (sc.name.empty() ? scenario_path : sc.name) << " (" << p.n()
@@ -274,7 +269,7 @@ int RunTours(const std::vector<std::string>& args) {
     PrintSchedule(p, *result.best_tour);
   }
   if (result.cycles.ran) {
-    std::cout << "general cyclic search (at most " << p.bounds.max_cycle_length
+    std::cout << "general cyclic search (at most " << bounds.max_cycle_length
               << " visits per period): " << result.cycles.found << " schedules, "
               << result.cycles.explored << " partial schedules explored"
               << (result.cycles.cut ? " (cut)" : "") << "\n";
@@ -319,7 +314,7 @@ int RunTours(const std::vector<std::string>& args) {
                           {"cut", pair->cut}};
       j[pair == &result.tours ? "tour_search" : "cyclic_search"] = c;
     }
-    j["cyclic_search"]["max_length"] = p.bounds.max_cycle_length;
+    j["cyclic_search"]["max_length"] = bounds.max_cycle_length;
     j["wall_seconds"] = result.stats.wall_seconds;
     j["time_budget"] = budget;
     j["time_budget_source"] = budget > 0.0 ? budget_source : "none";
@@ -335,7 +330,7 @@ int RunTours(const std::vector<std::string>& args) {
     }
     out::WriteJson(json_path, j);
   }
-  return 0;
+  return ctrl_c.interrupted() ? kInterruptedExit : 0;
 }
 
 }  // namespace
