@@ -326,6 +326,12 @@ int Launch(const std::vector<std::string>& args) {
           continue;
         }
         if (WIFEXITED(status) && WEXITSTATUS(status) == 3) continue;  // the world dropped it
+        if (c.role == sim::Role::kLogger && WIFEXITED(status)) {
+          // A logger that gives up (e.g. its disk is full) cannot be helped by a new one: the
+          // run ends, naming it; the world stops holding the clock for it.
+          if (first_failure.empty()) first_failure = c.name, failure_at = Clock::now();
+          continue;
+        }
         // A death during the run: the world hears of it at once and goes on without it.
         bus->PublishControl(ddsbus::ControlNote{run_id, c.name, "died", Describe(c), "", 0});
         losses.push_back(c.name + " (" + Describe(c) + ")");
