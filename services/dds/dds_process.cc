@@ -652,7 +652,7 @@ int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const Proce
               started
                   ? c->step == next
                   : (o.resume
-                         ? c->step == resume_from + 1
+                         ? c->step == resume_from
                          : (o.join ? std::binary_search(c->joined.begin(), c->joined.end(), self)
                                    : c->step == 0));
           if (mine) {
@@ -696,17 +696,13 @@ int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const Proce
     if (first) {
       next = clock.step;
       started = true;
-      if (o.resume && next > 0) {
-        // Our predecessor's StepDone of the step before is not on disk yet: make it again (a
-        // logger publishes exactly its StepDone each step, so its sequence is the step).
-        host.SetSequence(next - 1);
-        const sim::StepContext prev{next - 1, static_cast<double>(next - 1) * spec.runtime.step,
-                                    spec.runtime.step, false, ""};
-        for (const auto& e : host.Step(prev, {})) tr->Loopback(e);
-      }
+      // A resumed logger takes up its predecessor's sequence (a logger publishes exactly its
+      // StepDone each step, so its sequence is the step) at the first step not on disk: that
+      // step only reports; the steps after it are recorded from the writers' kept samples.
+      if (o.resume) host.SetSequence(next);
     }
     std::vector<sim::Envelope> inbox;
-    const bool consume = next > 0 && (!first || o.resume);  // a joiner consumes nothing first
+    const bool consume = next > 0 && !first;  // a joiner or a resumed logger consumes nothing first
     if (consume) {
       std::string short_of;
       const bool complete =

@@ -87,10 +87,6 @@ std::string Describe(const Child& c) {
   return "exit code " + std::to_string(WEXITSTATUS(c.status));
 }
 
-bool Failed(const Child& c) {
-  return !c.running && c.pid > 0 && !(WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0);
-}
-
 void Spawn(Child& c, bool append_log = false) {
   const pid_t pid = fork();
   if (pid < 0) throw std::runtime_error("fork failed");
@@ -244,7 +240,7 @@ int Launch(const std::vector<std::string>& args) {
   sigaction(SIGTERM, &sa, nullptr);
   // What earlier killed sets left and nobody holds goes first (a newcomer on a dead process's
   // shared-memory port is not reliably discovered); then what this set creates is tracked.
-  shm::RemoveLeftovers({});
+  shm::RemoveLeftovers({}, 60.0);
   const auto shm_before = shm::Snapshot();
   // The launcher's own participant: it follows the Clock (to apply faults at their steps and to
   // learn whom the world dropped) and tells the world of deaths on vigil/Control.
@@ -434,7 +430,7 @@ int Launch(const std::vector<std::string>& args) {
   }
   bus.reset();
   const double wall = std::chrono::duration<double>(Clock::now() - start).count();
-  const auto shm_left = shm::RemoveLeftovers(shm_before);
+  const auto shm_left = shm::RemoveLeftovers(shm_before, 0.0);
 
   // The exit code tells the truth: the world's verdict on the run, or the process that failed.
   int code = 0;

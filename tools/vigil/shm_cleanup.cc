@@ -1,5 +1,6 @@
 #include "tools/vigil/shm_cleanup.h"
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <system_error>
@@ -51,12 +52,16 @@ std::set<std::string> Snapshot() {
   return names;
 }
 
-std::vector<std::string> RemoveLeftovers(const std::set<std::string>& before) {
+std::vector<std::string> RemoveLeftovers(const std::set<std::string>& before, double min_age) {
   const auto used = InUse();
   std::vector<std::string> held;
+  const auto now = fs::file_time_type::clock::now();
   for (const auto& n : Snapshot()) {
     if (before.count(n)) continue;
-    if (used.count(n)) {
+    std::error_code age_ec;
+    const auto written = fs::last_write_time(fs::path(kDir) / n, age_ec);
+    const bool young = !age_ec && std::chrono::duration<double>(now - written).count() < min_age;
+    if (used.count(n) || young) {
       held.push_back(n);
       continue;
     }

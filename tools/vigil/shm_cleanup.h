@@ -15,8 +15,10 @@ namespace vigil::shm {
 
 /// Fast DDS's entries in /dev/shm now.
 std::set<std::string> Snapshot();
-/// Removes the entries not in `before` that no process holds; returns those still held. With an
-/// empty `before`, removes every Fast DDS entry no live process holds (what dead sets left).
-std::vector<std::string> RemoveLeftovers(const std::set<std::string>& before);
+/// Removes the entries not in `before`, older than `min_age` seconds, that no process holds;
+/// returns those it kept. With an empty `before`, every Fast DDS entry that is old and unheld (what
+/// dead sets left). The age spares a set starting beside this one: its newest files may not be
+/// mapped yet.
+std::vector<std::string> RemoveLeftovers(const std::set<std::string>& before, double min_age);
 
 }  // namespace vigil::shm
