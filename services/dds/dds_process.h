@@ -36,14 +36,14 @@ struct ProcessOptions {
   int participant_id = -1;  ///< DDS participant id (its ports); -1: the first free one
   // world only
   std::string scenario;
-  std::string variant;        ///< overrides the scenario's runtime.variant when set
-  double mission_time = 0.0;  ///< overrides runtime.mission_time when > 0
-  double rate_hz = 0.0;       ///< > 0: free-running, one step every 1/rate s of wall clock
+  std::string variant;              ///< overrides the scenario's runtime.variant when set
+  double mission_time = 0.0;        ///< overrides runtime.mission_time when > 0
+  double rate_hz = 0.0;             ///< > 0: free-running, one step every 1/rate s of wall clock
   std::vector<std::string> faults;  ///< --fault texts, added to runtime.faults
   // sensor, agent only
   bool join = false;  ///< a restarted or late process: wait for the Clock that admits it
   // logger only
-  std::string out;  ///< recording path
+  std::string out;      ///< recording path
   bool resume = false;  ///< append to `out` (a respawned logger) instead of creating it
 };
 

@@ -27,7 +27,8 @@ inline constexpr double kReadyRepeat = 0.25;
 /// A "ready" announcement: which participant (its DDS identity) and when it came.
 struct ReadyNote {
   std::string origin;  ///< GUID prefix of the announcing participant
-  std::uint64_t order = 0;  ///< arrival order over all announcements (a later one is a newer process)
+  std::uint64_t order =
+      0;  ///< arrival order over all announcements (a later one is a newer process)
 };
 
 /// What the transport received, by step. Accessed under the transport's lock (see Wait).
@@ -35,9 +36,9 @@ struct Received {
   std::map<std::uint64_t, std::vector<sim::Envelope>> by_step;
   std::map<std::string, ReadyNote> ready;  ///< latest ready announcement per participant name
   std::uint64_t ready_count = 0;
-  std::vector<std::string> problems;       ///< liveliness / matching changes, as text (logs)
-  std::map<std::string, std::string> gone;  ///< participants (by origin) that left: why
-  std::vector<ControlNote> notes;           ///< vigil/Control samples, in arrival order
+  std::vector<std::string> problems;         ///< liveliness / matching changes, as text (logs)
+  std::map<std::string, std::string> gone;   ///< participants (by origin) that left: why
+  std::vector<ControlNote> notes;            ///< vigil/Control samples, in arrival order
   std::map<std::string, RunConfig> configs;  ///< every MissionConfig seen, by run id
   std::uint64_t floor = 0;  ///< samples stamped below this step are stale and not kept
 };

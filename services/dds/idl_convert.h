@@ -65,7 +65,7 @@ struct ControlNote {
   std::string participant;
   std::string event;  ///< "died" (launcher -> world), "lost" (world -> members)
   std::string detail;
-  std::string origin;  ///< GUID prefix of the writer (set on receipt)
+  std::string origin;        ///< GUID prefix of the writer (set on receipt)
   std::int64_t wall_ns = 0;  ///< when it happened (a kill: when it was sent); 0 = at publication
 };
 vigil_idl::Control ControlToIdl(const ControlNote& c);

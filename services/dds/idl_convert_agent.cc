@@ -44,18 +44,18 @@ sim::Envelope FromIdl(const vigil_idl::AgentState& d) {
 
 sim::AgentState AgentFromIdl(const vigil_idl::AgentState& d) {
   return sim::AgentState{d.agent(),
-                              d.x(),
-                              d.y(),
-                              d.fuel(),
-                              d.at(),
-                              d.destination(),
-                              d.arrival_time(),
-                              d.needs_command(),
-                              d.out_of_fuel(),
-                              d.refuels(),
-                              d.fuel_used(),
-                              d.distance(),
-                              d.command_latency_ns()};
+                         d.x(),
+                         d.y(),
+                         d.fuel(),
+                         d.at(),
+                         d.destination(),
+                         d.arrival_time(),
+                         d.needs_command(),
+                         d.out_of_fuel(),
+                         d.refuels(),
+                         d.fuel_used(),
+                         d.distance(),
+                         d.command_latency_ns()};
 }
 
 sim::Envelope FromIdl(const vigil_idl::AgentCommand& d) {
