@@ -15,7 +15,7 @@ struct FuelScenario {
   std::string name;
   fuel::FuelProblem problem;
   fuel::SearchBounds options;  ///< section `fuel`: the options of fuel::Solve
-  double time_budget = 0.0;  ///< seconds, 0 = none (fuel.time_budget)
+  double time_budget = 0.0;    ///< seconds, 0 = none (fuel.time_budget)
 };
 
 /// Converts and validates; throws io::InputError(file, field, expected) on bad input.

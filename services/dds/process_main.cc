@@ -16,8 +16,9 @@ void Usage(sim::Role role) {
                " [--participant-id N]";
   switch (role) {
     case sim::Role::kWorld:
-      std::cerr << " --scenario FILE [--variant central|decentralized] [--mission-time T] [--rate HZ]"
-                   " [--fault STEP:PARTICIPANT:KIND[:SECONDS] ...]";
+      std::cerr
+          << " --scenario FILE [--variant central|decentralized] [--mission-time T] [--rate HZ]"
+             " [--fault STEP:PARTICIPANT:KIND[:SECONDS] ...]";
       break;
     case sim::Role::kSensor:
       std::cerr << " --ids ID[,ID...] [--join 1]";

@@ -90,9 +90,9 @@ struct Damage {
 
 struct Recording {
   pb::RecordingHeader header;
-  std::vector<pb::Record> records;  ///< samples (the end record excluded)
+  std::vector<pb::Record> records;     ///< samples (the end record excluded)
   std::vector<std::uint64_t> offsets;  ///< byte offset of each of `records` in the file
-  bool has_end = false;             ///< the run ended cleanly and the logger wrote its end record
+  bool has_end = false;  ///< the run ended cleanly and the logger wrote its end record
   pb::RecordingEnd end;
   bool torn = false;          ///< the file ends inside a record
   std::uint64_t torn_at = 0;  ///< byte offset of the torn tail

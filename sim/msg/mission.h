@@ -20,11 +20,11 @@ struct WorldState {
 };
 
 enum class EventKind : std::uint8_t {
-  kVisit = 0,           ///< agent reached stationary `node`; value = idle gap, slack = r - gap
-  kRefuel = 1,          ///< agent reached the base and refuelled; value = fuel taken
-  kDeadlineMissed = 2,  ///< node's slack went below 0 at `time`
-  kOutOfFuel = 3,       ///< agent ran dry in flight
-  kMission = 4,         ///< mission-defined (text says what)
+  kVisit = 0,              ///< agent reached stationary `node`; value = idle gap, slack = r - gap
+  kRefuel = 1,             ///< agent reached the base and refuelled; value = fuel taken
+  kDeadlineMissed = 2,     ///< node's slack went below 0 at `time`
+  kOutOfFuel = 3,          ///< agent ran dry in flight
+  kMission = 4,            ///< mission-defined (text says what)
   kParticipantLost = 5,    ///< text = the participant; its samples of the previous step dropped
   kParticipantJoined = 6,  ///< text = the participant; it takes part from this step on
   kVariantChanged = 7,     ///< text = the variant now flown and why ("decentralized: planner lost")
