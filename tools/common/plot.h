@@ -24,12 +24,12 @@ struct Series {
   std::string title;  ///< legend entry; empty = no entry
   Style style = Style::kLines;
   std::vector<double> x, y;
-  std::vector<double> err;              ///< kErrorBars
-  std::vector<double> dx, dy;           ///< kVectors
-  std::vector<std::string> labels;      ///< kLabels
-  std::string color;                    ///< gnuplot colour name or "#rrggbb"; empty = automatic
-  double width = 1.5;                   ///< line width
-  int point_type = 7;                   ///< gnuplot point type (7 = filled circle)
+  std::vector<double> err;          ///< kErrorBars
+  std::vector<double> dx, dy;       ///< kVectors
+  std::vector<std::string> labels;  ///< kLabels
+  std::string color;                ///< gnuplot colour name or "#rrggbb"; empty = automatic
+  double width = 1.5;               ///< line width
+  int point_type = 7;               ///< gnuplot point type (7 = filled circle)
   double point_size = 1.0;
   bool dashed = false;
 };
