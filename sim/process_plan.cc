@@ -26,6 +26,13 @@ const char* RoleName(Role r) {
   return "?";
 }
 
+std::string ParticipantName(Role role, const std::vector<std::uint32_t>& ids) {
+  std::string n = RoleName(role);
+  if (!ids.empty()) n += "/" + std::to_string(ids.front());
+  if (ids.size() > 1) n += "-" + std::to_string(ids.back());
+  return n;
+}
+
 std::vector<ProcessSpec> PlanProcesses(const MissionSpec& spec) {
   std::vector<ProcessSpec> plan;
   plan.push_back({"world", Role::kWorld, {}});
@@ -34,12 +41,11 @@ std::vector<ProcessSpec> PlanProcesses(const MissionSpec& spec) {
     ProcessSpec p{"", Role::kSensor, {}};
     for (std::size_t j = i; j < std::min(spec.stationary.size(), i + per); ++j)
       p.ids.push_back(spec.stationary[j].id);
-    p.name = "sensor/" + std::to_string(p.ids.front());
-    if (p.ids.size() > 1) p.name += "-" + std::to_string(p.ids.back());
+    p.name = ParticipantName(Role::kSensor, p.ids);
     plan.push_back(p);
   }
   for (const auto& m : spec.mobile)
-    plan.push_back({"agent/" + std::to_string(m.id), Role::kAgent, {m.id}});
+    plan.push_back({ParticipantName(Role::kAgent, {m.id}), Role::kAgent, {m.id}});
   if (spec.runtime.variant == Variant::kCentral) plan.push_back({"planner", Role::kPlanner, {}});
   plan.push_back({"logger", Role::kLogger, {}});
   return plan;

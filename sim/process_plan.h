@@ -21,6 +21,11 @@ namespace vigil::sim {
 enum class Role { kWorld, kSensor, kAgent, kPlanner, kLogger };
 const char* RoleName(Role r);
 
+/// The one place a participant's name is made: "world", "planner", "logger", "agent/2",
+/// "sensor/3" or "sensor/1-3" (a process holding several stationary agents, first-last id).
+/// The plan, the DDS processes and the launcher all name participants through it.
+std::string ParticipantName(Role role, const std::vector<std::uint32_t>& ids);
+
 struct ProcessSpec {
   std::string name;  ///< participant name: "world", "sensor/3", "sensor/1-3", "agent/2", ...
   Role role = Role::kWorld;

@@ -1,7 +1,7 @@
 # tools/: the `vigil` command and its helpers (argument parsing, plots, progress, atomic output files).
 file(GLOB VIGIL_TOOLS_COMMON_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/common/*.cc")
 add_library(vigil_tools_common STATIC ${VIGIL_TOOLS_COMMON_SOURCES})
-target_link_libraries(vigil_tools_common PUBLIC vigil_convert nlohmann_json::nlohmann_json)
+target_link_libraries(vigil_tools_common PUBLIC vigil_convert vigil_os nlohmann_json::nlohmann_json)
 target_compile_definitions(vigil_tools_common PRIVATE VIGIL_BUILD_REVISION="${VIGIL_BUILD_REVISION}")
 vigil_warnings(vigil_tools_common)
 

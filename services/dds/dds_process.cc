@@ -6,7 +6,6 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <iostream>
 #include <limits>
 #include <memory>
@@ -19,6 +18,8 @@
 #include "services/io/input_error.h"
 #include "services/io/json_message.h"
 #include "services/io/recording.h"
+#include "services/os/process_log.h"
+#include "services/os/scoped_interrupt.h"
 #include "sim/lockstep.h"
 
 #ifndef VIGIL_BUILD_REVISION
@@ -29,8 +30,8 @@ namespace vigil::ddsbus {
 
 namespace {
 
-std::atomic<bool> g_stop{false};
-void OnSignal(int) { g_stop.store(true); }
+// Set by SIGINT/SIGTERM while ProcessMain's ScopedInterrupt is alive; every loop polls it.
+const std::atomic<bool>& g_stop = *ScopedInterrupt::flag();
 
 using SteadyClock = std::chrono::steady_clock;
 double SecondsSince(SteadyClock::time_point t) {
@@ -141,16 +142,13 @@ std::string Joined(const std::vector<std::string>& v) {
   return s;
 }
 
-// Prints "NAME: error: ..." and returns the exit code.
-int Fail(const std::string& name, const std::string& what, int code) {
-  std::cerr << "vigil-" << name.substr(0, name.find('/')) << " (" << name << "): error: " << what
-            << "\n";
+// Logs "error: ..." (the process log names the participant) and returns the exit code.
+int Fail(const std::string& what, int code) {
+  spdlog::error("{}", what);
   return code;
 }
 
-void Note(const std::string& name, const std::string& what) {
-  std::cerr << "vigil-" << name.substr(0, name.find('/')) << " (" << name << "): " << what << "\n";
-}
+void Note(const std::string& what) { spdlog::info("{}", what); }
 
 /// Joins the domain; on failure prints why and returns the exit code (2: bad profile or
 /// arguments, 1: anything else), else 0.
@@ -159,9 +157,9 @@ int OpenTransport(const ProcessOptions& o, const std::string& self,
   try {
     *tr = std::make_unique<DdsTransport>(o.domain, self, o.profile, o.lease, o.participant_id);
   } catch (const std::invalid_argument& e) {
-    return Fail(self, e.what(), 2);
+    return Fail(e.what(), 2);
   } catch (const std::exception& e) {
-    return Fail(self, e.what(), 1);
+    return Fail(e.what(), 1);
   }
   return 0;
 }
@@ -222,11 +220,9 @@ class WorldMembers {
     for (; notes_seen_ < rx.notes.size(); ++notes_seen_) {
       const auto& n = rx.notes[notes_seen_];
       if (n.run_id != run_id_ || n.event != "died") continue;
-      Note("world",
-           n.participant + " died (" + n.detail + "); known " +
-               PrintNumber(std::round(static_cast<double>(sim::WallNanos() - n.wall_ns) / 1e4) /
-                           100) +
-               " ms after");
+      Note(n.participant + " died (" + n.detail + "); known " +
+           PrintNumber(std::round(static_cast<double>(sim::WallNanos() - n.wall_ns) / 1e4) / 100) +
+           " ms after");
       losses_.emplace_back(n.participant, n.detail);
     }
     for (const auto& [name, b] : bound_)
@@ -238,7 +234,7 @@ class WorldMembers {
           Returned(rx, p.name) && !Scheduled(p.name, step)) {
         Bind(p.name, rx.ready.at(p.name));
         sched_.RequestJoin(p.name);
-        Note("world", p.name + " is back (respawned): it joins at the next step");
+        Note(p.name + " is back (respawned): it joins at the next step");
       }
     return !losses_.empty();
   }
@@ -261,7 +257,7 @@ class WorldMembers {
     sched_.Lose(name, why);
     if (sched_.LossLog().size() == before) return;
     Retire(name);
-    Note("world", "lost " + sched_.LossLog().back());
+    Note("lost " + sched_.LossLog().back());
     // Members waiting for this member's acknowledgements stop waiting.
     tr_.PublishControl(ControlNote{run_id_, name, "lost", why, "", 0});
   }
@@ -301,18 +297,6 @@ class WorldMembers {
 
 }  // namespace
 
-void InstallStopHandlers() {
-  std::signal(SIGINT, OnSignal);
-  std::signal(SIGTERM, OnSignal);
-}
-
-std::string MemberName(sim::Role role, const std::vector<std::uint32_t>& ids) {
-  std::string n = sim::RoleName(role);
-  if (!ids.empty()) n += "/" + std::to_string(ids.front());
-  if (ids.size() > 1) n += "-" + std::to_string(ids.back());
-  return n;
-}
-
 int RunWorld(const ProcessOptions& o) {
   const std::string self = "world";
   sim::MissionSpec spec;
@@ -328,7 +312,7 @@ int RunWorld(const ProcessOptions& o) {
     }
     if (auto e = spec.Validate()) throw io::InputError("--mission-time/--fault", *e);
   } catch (const io::InputError& e) {
-    return Fail(self, e.what(), 2);
+    return Fail(e.what(), 2);
   }
   sim::Lockstep sched(spec);
   const auto& plan = sched.plan();
@@ -367,11 +351,10 @@ int RunWorld(const ProcessOptions& o) {
       },
       o.discovery_timeout, &g_stop);
   if (!older.empty())
-    return Fail(self,
-                "domain " + std::to_string(o.domain) + " is in use by another process set (run " +
+    return Fail("domain " + std::to_string(o.domain) + " is in use by another process set (run " +
                     older + "); this set did not start: pick another --domain",
                 1);
-  if (g_stop) return Fail(self, "interrupted before the run started", 130);
+  if (g_stop) return Fail("interrupted before the run started", 130);
   if (!ready) {
     std::vector<std::string> missing;
     tr->With([&](Received& rx) {
@@ -379,7 +362,6 @@ int RunWorld(const ProcessOptions& o) {
         if (!rx.ready.count(m)) missing.push_back(m);
     });
     return Fail(
-        self,
         "not every participant joined within " + PrintNumber(o.discovery_timeout) +
             " s; missing: " +
             (missing.empty()
@@ -415,9 +397,9 @@ int RunWorld(const ProcessOptions& o) {
       if (back)
         sched.RequestJoin(n);
       else if (!g_stop)
-        Note(self, n + " was scheduled to join at step " + std::to_string(opened ? k + 1 : 0) +
-                       " but did not announce itself within " + PrintNumber(o.discovery_timeout) +
-                       " s; the run goes on without it");
+        Note(n + " was scheduled to join at step " + std::to_string(opened ? k + 1 : 0) +
+             " but did not announce itself within " + PrintNumber(o.discovery_timeout) +
+             " s; the run goes on without it");
     }
     if (g_stop && !end) end = sim::EndReason::kInterrupted;
     if (opened && k + 1 > last && !end) end = sim::EndReason::kCompleted;
@@ -505,18 +487,19 @@ int RunWorld(const ProcessOptions& o) {
   // of members that already left (until their lease expires): about 3 s per run for nothing.
   if (!all_final) tr->Flush(2.0);
   const double wall = SecondsSince(start);
-  std::cerr << "vigil-world: " << sim::EndReasonText(end.value_or(sim::EndReason::kCompleted))
-            << " after " << k << " steps in " << loop_wall << " s ("
-            << static_cast<double>(k) / std::max(loop_wall, 1e-9) << " steps/s), then "
-            << wall - loop_wall << " s for the last StepDones and acknowledgements\n";
-  for (const auto& l : sched.LossLog()) std::cerr << "vigil-world: lost " << l << "\n";
+  spdlog::info(
+      "{} after {} steps in {:.6g} s ({:.6g} steps/s), then {:.3g} s for the last "
+      "StepDones and acknowledgements",
+      sim::EndReasonText(end.value_or(sim::EndReason::kCompleted)), k, loop_wall,
+      static_cast<double>(k) / std::max(loop_wall, 1e-9), wall - loop_wall);
+  for (const auto& l : sched.LossLog()) spdlog::info("lost {}", l);
   if (end == sim::EndReason::kCompleted) return 0;
   if (end == sim::EndReason::kInterrupted) return 130;
-  return Fail(self, std::string(sim::EndReasonText(*end)) + ": " + failure, 1);
+  return Fail(std::string(sim::EndReasonText(*end)) + ": " + failure, 1);
 }
 
 int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const ProcessOptions& o) {
-  const std::string self = MemberName(role, ids);
+  const std::string self = sim::ParticipantName(role, ids);
   std::unique_ptr<DdsTransport> tr;
   if (const int rc = OpenTransport(o, self, &tr)) return rc;
   tr->SubscribeConfig();
@@ -538,7 +521,6 @@ int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const Proce
   if (!got_config) {
     if (g_stop) return 130;
     return Fail(
-        self,
         "no world announced " + (o.run_id.empty() ? "a mission" : "run " + o.run_id) +
             " on domain " + std::to_string(o.domain) + " within " +
             PrintNumber(o.discovery_timeout) +
@@ -546,8 +528,7 @@ int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const Proce
         1);
   }
   if (config.protocol_version != kProtocolVersion)
-    return Fail(self,
-                "the world speaks protocol version " + std::to_string(config.protocol_version) +
+    return Fail("the world speaks protocol version " + std::to_string(config.protocol_version) +
                     ", this process version " + std::to_string(kProtocolVersion) +
                     ": run processes of one build",
                 2);
@@ -561,7 +542,7 @@ int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const Proce
     sc.mutable_runtime()->clear_faults();  // the world applies the schedule; members need none
     spec = convert::ToMissionSpec(sc, "MissionConfig.scenario_json");
   } catch (const io::InputError& e) {
-    return Fail(self, e.what(), 2);
+    return Fail(e.what(), 2);
   }
   const auto plan = sim::PlanProcesses(spec);
   const auto me = std::find_if(plan.begin(), plan.end(),
@@ -569,8 +550,7 @@ int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const Proce
   if (me == plan.end()) {
     std::vector<std::string> names;
     for (const auto& p : plan) names.push_back(p.name);
-    return Fail(self,
-                "this run has no process named " + self + " (its processes: " + Joined(names) + ")",
+    return Fail("this run has no process named " + self + " (its processes: " + Joined(names) + ")",
                 2);
   }
   std::unique_ptr<io::RecordingWriter> writer;
@@ -579,16 +559,15 @@ int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const Proce
     try {
       if (o.resume) {
         writer = io::RecordingWriter::Resume(o.out, &resume_from);
-        Note(self,
-             "resuming " + o.out + " after step " +
-                 (resume_from == 0 ? std::string("(none)") : std::to_string(resume_from - 1)));
+        Note("resuming " + o.out + " after step " +
+             (resume_from == 0 ? std::string("(none)") : std::to_string(resume_from - 1)));
       } else {
         writer = std::make_unique<io::RecordingWriter>(
             o.out, io::MakeRecordingHeader(spec, config.scenario_json, "dds", config.participants,
                                            VIGIL_BUILD_REVISION));
       }
     } catch (const std::exception& e) {
-      return Fail(self, e.what(), 1);
+      return Fail(e.what(), 1);
     }
     tr->SetReaderProfile("vigil_logger_reader");
     // The writers' kept samples of steps already on disk are not wanted.
@@ -606,8 +585,7 @@ int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const Proce
     if (g_stop) return 130;
     // A joiner finds only the members still in the run: it goes on once its world matched.
     if (!(o.join || o.resume))
-      return Fail(self,
-                  "endpoints did not match within " + PrintNumber(o.discovery_timeout) +
+      return Fail("endpoints did not match within " + PrintNumber(o.discovery_timeout) +
                       " s:" + UnmatchedEndpoints(*tr, self, plan, present, spec) +
                       " (are all processes of the run started, on the same domain and profile?)",
                   1);
@@ -683,13 +661,11 @@ int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const Proce
     }
     if (g_stop) return 130;
     if (dropped_me)
-      return Fail(self,
-                  "the world dropped this process from the run at step " +
+      return Fail("the world dropped this process from the run at step " +
                       std::to_string(clock.step - 1) + " (it was lost: paused or too slow)",
                   3);
     if (!got || (!world_gone.empty() && clock.step != next))
-      return Fail(self,
-                  "the world stopped answering before step " + std::to_string(next) + " (" +
+      return Fail("the world stopped answering before step " + std::to_string(next) + " (" +
                       (world_gone.empty() ? "no Clock" : "the world " + world_gone) + ")",
                   1);
     const bool first = !started;
@@ -714,8 +690,7 @@ int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const Proce
                                     spec.runtime.step_timeout, &g_stop);
       if (g_stop) return 130;
       if (!complete)
-        return Fail(self,
-                    "samples of step " + std::to_string(next - 1) + " missing after " +
+        return Fail("samples of step " + std::to_string(next - 1) + " missing after " +
                         PrintNumber(spec.runtime.step_timeout) + " s:" + short_of,
                     1);
     }

@@ -17,7 +17,8 @@
 /// StepDone for runtime.step_timeout; the run goes on without it.
 ///
 /// Exit codes: 0 done, 1 runtime failure (message on stderr says what), 2 bad input or profile,
-/// 3 (members) dropped from the run by the world, 130 stopped by SIGINT/SIGTERM.
+/// 3 (members) dropped from the run by the world, 130 stopped by SIGINT/SIGTERM (the loops poll
+/// ScopedInterrupt's flag, which the caller keeps alive: ProcessMain does).
 
 #include <cstdint>
 #include <string>
@@ -47,14 +48,8 @@ struct ProcessOptions {
   bool resume = false;  ///< append to `out` (a respawned logger) instead of creating it
 };
 
-/// SIGINT/SIGTERM request a clean stop (the loops poll it).
-void InstallStopHandlers();
-
 int RunWorld(const ProcessOptions& opts);
 /// `ids`: stationary ids (sensor) or the mobile id (agent); empty for planner and logger.
 int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const ProcessOptions& opts);
-
-/// Name of a member process, as the plan names it ("sensor/1-3", "agent/2", "planner", ...).
-std::string MemberName(sim::Role role, const std::vector<std::uint32_t>& ids);
 
 }  // namespace vigil::ddsbus

@@ -5,6 +5,8 @@
 #include <sstream>
 
 #include "services/dds/dds_process.h"
+#include "services/os/process_log.h"
+#include "services/os/scoped_interrupt.h"
 
 namespace vigil::ddsbus {
 
@@ -13,7 +15,7 @@ namespace {
 void Usage(sim::Role role) {
   std::cerr << "usage: vigil-" << sim::RoleName(role)
             << " [--domain N] [--profile FILE] [--discovery-timeout S] [--run-id ID] [--lease S]"
-               " [--participant-id N]";
+               " [--participant-id N] [--log-level LEVEL]";
   switch (role) {
     case sim::Role::kWorld:
       std::cerr
@@ -34,7 +36,8 @@ void Usage(sim::Role role) {
   }
   std::cerr << "\n(one participant of a vigil process set; `vigil launch` starts them all;\n"
                " --join 1: take up a place in a running set; --resume 1: a respawned logger\n"
-               " appends to RUN.vrec what its predecessor missed)\n";
+               " appends to RUN.vrec what its predecessor missed; LEVEL: "
+            << proclog::LevelNames() << ", default info)\n";
 }
 
 bool Number(const std::string& text, double* out) {
@@ -48,6 +51,7 @@ bool Number(const std::string& text, double* out) {
 int ProcessMain(int argc, char** argv, sim::Role role) {
   ProcessOptions o;
   std::vector<std::uint32_t> ids;
+  auto level = spdlog::level::info;
   for (int i = 1; i < argc; ++i) {
     const std::string flag = argv[i];
     if (flag == "--help" || flag == "-h") {
@@ -79,7 +83,15 @@ int ProcessMain(int argc, char** argv, sim::Role role) {
       ok = Number(v, &o.rate_hz);
     else if (flag == "--out" && role == sim::Role::kLogger)
       o.out = v;
-    else if (flag == "--run-id")
+    else if (flag == "--log-level") {
+      const auto parsed = proclog::ParseLevel(v);
+      if (!parsed) {
+        std::cerr << "vigil-" << sim::RoleName(role) << ": --log-level: expected "
+                  << proclog::LevelNames() << ", got '" << v << "'\n";
+        return 2;
+      }
+      level = *parsed;
+    } else if (flag == "--run-id")
       o.run_id = v;
     else if (flag == "--participant-id")
       ok = Number(v, &x) && x >= 0 && x < 64, o.participant_id = static_cast<int>(x);
@@ -115,11 +127,15 @@ int ProcessMain(int argc, char** argv, sim::Role role) {
     Usage(role);
     return 2;
   }
-  InstallStopHandlers();
+  const std::string program = std::string("vigil-") + sim::RoleName(role);
+  proclog::SetUp(program, role == sim::Role::kWorld ? "" : sim::ParticipantName(role, ids), level);
+  // Every loop polls the flag; a second signal must not kill the process before it left the
+  // domain (a killed participant's ports keep newcomers from being discovered, docs/runtime.md).
+  ScopedInterrupt interrupt(ScopedInterrupt::Second::kIgnored);
   try {
     return role == sim::Role::kWorld ? RunWorld(o) : RunMember(role, ids, o);
   } catch (const std::exception& e) {
-    std::cerr << "vigil-" << sim::RoleName(role) << ": error: " << e.what() << "\n";
+    spdlog::error("{}", e.what());
     return 1;
   }
 }

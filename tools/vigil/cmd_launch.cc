@@ -27,6 +27,7 @@
 #include "services/dds/dds_transport.h"
 #include "services/io/input_error.h"
 #include "services/io/json_message.h"
+#include "services/os/scoped_interrupt.h"
 #include "sim/lockstep.h"
 #include "sim/process_plan.h"
 #include "tools/common/cli.h"
@@ -37,9 +38,6 @@
 
 namespace vigil::cmd {
 namespace {
-
-std::atomic<bool> g_interrupt{false};
-void OnSignal(int) { g_interrupt.store(true); }
 
 std::string ExeDir() {
   std::error_code ec;
@@ -131,6 +129,7 @@ int Launch(const std::vector<std::string>& args) {
   cli::ArgParser p("vigil launch",
                    "run a mission as a DDS process set (one process per participant)");
   std::string scenario, variant, out_dir = "out/launch", profile, json_path, external, faults;
+  std::string log_level = "info";
   int domain = 17, respawn = 0;
   double rate = 0, mission_time = 0, discovery_timeout = 30;
   p.Positional("SCENARIO", "scenario file (JSON)", &scenario);
@@ -154,6 +153,10 @@ int Launch(const std::vector<std::string>& args) {
            "(KIND crash, restart, start, pause; e.g. 200:agent/2:crash,350:agent/2:restart)",
            &faults);
   p.Option("respawn", "restart a process that died, at most N times each (0 = never)", &respawn);
+  p.Option("log-level",
+           "level of the processes' logs in DIR/logs (trace, debug, info, warn, error)",
+           &log_level);
+  p.Choices("log-level", {"trace", "debug", "info", "warn", "error", "off"});
   p.Parse(args);
   if (domain < 0 || domain > 232) throw cli::UsageError("--domain: expected 0..232");
   if (respawn < 0) throw cli::UsageError("--respawn: expected a count >= 0");
@@ -201,7 +204,9 @@ int Launch(const std::vector<std::string>& args) {
               "--run-id",
               run_id,
               "--lease",
-              lease};
+              lease,
+              "--log-level",
+              log_level};
     std::string ids;
     for (auto id : proc.ids) ids += (ids.empty() ? "" : ",") + std::to_string(id);
     switch (proc.role) {
@@ -233,11 +238,10 @@ int Launch(const std::vector<std::string>& args) {
 
   if (!external_found)
     throw cli::UsageError("--external: this run has no participant named '" + external + "'");
-  g_interrupt = false;
-  struct sigaction sa {};
-  sa.sa_handler = OnSignal;
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
+  // Ctrl-C (or SIGTERM) is forwarded to the set, which ends its run cleanly; the launcher keeps
+  // reaping its children whatever else arrives.
+  const ScopedInterrupt interrupt(ScopedInterrupt::Second::kIgnored);
+  const std::atomic<bool>& stop_requested = *ScopedInterrupt::flag();
   // What earlier killed sets left and nobody holds goes first (a newcomer on a dead process's
   // shared-memory port is not reliably discovered); then what this set creates is tracked.
   shm::RemoveLeftovers({}, 60.0);
@@ -315,9 +319,9 @@ int Launch(const std::vector<std::string>& args) {
         }
         const bool clean = WIFEXITED(status) && WEXITSTATUS(status) == 0;
         if (clean) continue;  // a member leaves cleanly after the final Clock
-        if (!started || g_interrupt) {
+        if (!started || stop_requested) {
           if (!clean && first_failure.empty() &&
-              !(g_interrupt && WIFEXITED(status) && WEXITSTATUS(status) == 130))
+              !(stop_requested && WIFEXITED(status) && WEXITSTATUS(status) == 130))
             first_failure = c.name, failure_at = Clock::now();
           continue;
         }
@@ -404,7 +408,7 @@ int Launch(const std::vector<std::string>& args) {
     bool any = false;
     for (const auto& c : children) any = any || c.running;
     if (!any) break;
-    if (g_interrupt && !forwarded && world.running) {
+    if (stop_requested && !forwarded && world.running) {
       kill(world.pid, SIGTERM);  // the world ends the run: final Clock, the logger closes the file
       forwarded = true;
     }
@@ -434,7 +438,7 @@ int Launch(const std::vector<std::string>& args) {
 
   // The exit code tells the truth: the world's verdict on the run, or the process that failed.
   int code = 0;
-  const bool interrupted = g_interrupt.load();
+  const bool interrupted = stop_requested.load();
   const bool world_ok = WIFEXITED(world.status) && WEXITSTATUS(world.status) == 0;
   const bool world_130 = WIFEXITED(world.status) && WEXITSTATUS(world.status) == 130;
   if (first_failure.empty() && !world_ok && !(interrupted && world_130))

@@ -11,7 +11,7 @@
 #include "core/marsupial/marsupial_solver.h"
 #include "services/convert/marsupial_convert.h"
 #include "tools/common/cli.h"
-#include "tools/common/interrupt.h"
+#include "services/os/scoped_interrupt.h"
 #include "tools/common/output.h"
 #include "tools/common/plot.h"
 #include "tools/common/progress.h"

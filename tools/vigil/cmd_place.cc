@@ -13,7 +13,7 @@
 #include "services/io/input_error.h"
 #include "services/io/json_message.h"
 #include "tools/common/cli.h"
-#include "tools/common/interrupt.h"
+#include "services/os/scoped_interrupt.h"
 #include "tools/common/output.h"
 #include "tools/common/plot.h"
 #include "tools/vigil/command.h"

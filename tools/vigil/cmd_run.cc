@@ -1,12 +1,11 @@
 // `vigil run SCENARIO --in-process`: the runtime's components in one process, lock-step, wired by
 // the in-memory bus; writes DIR/run.vrec and DIR/manifest.json and prints the summary.
-#include <atomic>
-#include <csignal>
 #include <iostream>
 
 #include "services/convert/runtime_convert.h"
 #include "services/io/input_error.h"
 #include "services/io/recording.h"
+#include "services/os/scoped_interrupt.h"
 #include "sim/in_process_runner.h"
 #include "sim/lockstep.h"
 #include "sim/process_plan.h"
@@ -18,9 +17,6 @@
 
 namespace vigil::cmd {
 namespace {
-
-std::atomic<bool> g_stop{false};
-void OnSignal(int) { g_stop.store(true); }
 
 int RunCommand(const std::vector<std::string>& args) {
   cli::ArgParser p("vigil run", "fly a runtime mission in one process (lock-step, in-memory bus)");
@@ -62,19 +58,17 @@ int RunCommand(const std::vector<std::string>& args) {
   std::string write_error;  // a full disk or I/O error while recording: reported, not a crash
   {
     io::RecordingWriter writer(vrec, header);
-    g_stop = false;
-    auto old_int = std::signal(SIGINT, OnSignal);
-    auto old_term = std::signal(SIGTERM, OnSignal);
+    // Ctrl-C ends the run at the next step and the recording is closed with "interrupted".
+    const ScopedInterrupt interrupt(ScopedInterrupt::Second::kIgnored);
     Progress progress("run", spec.Steps() + 1, quiet);
     try {
-      outcome = sim::RunInProcess(spec, &writer, &g_stop, [&](std::uint64_t) { progress.Add(); });
+      outcome = sim::RunInProcess(spec, &writer, ScopedInterrupt::flag(),
+                                  [&](std::uint64_t) { progress.Add(); });
     } catch (const io::RecordingWriteError& e) {
       write_error = e.what();
       outcome.end_reason = "recording failed";
     }
     progress.Finish();
-    std::signal(SIGINT, old_int);
-    std::signal(SIGTERM, old_term);
   }
   if (!write_error.empty()) {
     std::cerr << "vigil run: error: " << write_error << "\n";
@@ -97,7 +91,7 @@ int RunCommand(const std::vector<std::string>& args) {
   runsum::WriteManifest(out_dir, scenario, header, {{"vigil run (in-process)", cmdline}}, summary);
   if (!json_path.empty()) out::WriteJson(json_path, summary);
   std::cout << "recording: " << vrec << "\n";
-  if (outcome.end_reason == "interrupted") return 130;
+  if (outcome.end_reason == "interrupted") return kInterruptedExit;
   return outcome.end_reason == "completed" ? 0 : 1;
 }
 

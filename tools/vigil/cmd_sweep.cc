@@ -18,7 +18,7 @@
 #include "sim/monte_carlo.h"
 #include "sim/pursuit/pursuit_sweep.h"
 #include "tools/common/cli.h"
-#include "tools/common/interrupt.h"
+#include "services/os/scoped_interrupt.h"
 #include "tools/common/number_format.h"
 #include "tools/common/output.h"
 #include "tools/common/plot.h"

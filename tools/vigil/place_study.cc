@@ -12,7 +12,7 @@
 #include "core/placement/study.h"
 #include "sim/placement/placement_study.h"
 #include "tools/common/cli.h"
-#include "tools/common/interrupt.h"
+#include "services/os/scoped_interrupt.h"
 #include "tools/common/output.h"
 #include "tools/common/progress.h"
 
