@@ -15,6 +15,7 @@
 #include "scenario.pb.h"
 #include "services/convert/runtime_convert.h"
 #include "services/dds/dds_transport.h"
+#include "services/dds/endpoints.h"
 #include "services/io/input_error.h"
 #include "services/io/json_message.h"
 #include "services/io/recording.h"
@@ -36,19 +37,6 @@ const std::atomic<bool>& g_stop = *ScopedInterrupt::flag();
 using SteadyClock = std::chrono::steady_clock;
 double SecondsSince(SteadyClock::time_point t) {
   return std::chrono::duration<double>(SteadyClock::now() - t).count();
-}
-
-struct Endpoints {
-  std::vector<sim::Topic> pubs, subs;
-};
-
-// What a plan entry writes and reads over DDS (its components' topics plus the lock-step ones).
-Endpoints EndpointsOf(const sim::ProcessSpec& p, const sim::MissionSpec& spec) {
-  sim::ProcessHost host(p.name, p.role == sim::Role::kWorld, sim::MakeComponents(p, spec, nullptr));
-  Endpoints e{host.Publications(), host.Subscriptions()};
-  const sim::Topic extra = p.role == sim::Role::kWorld ? sim::Topic::kStepDone : sim::Topic::kClock;
-  if (std::find(e.subs.begin(), e.subs.end(), extra) == e.subs.end()) e.subs.push_back(extra);
-  return e;
 }
 
 bool Has(const std::vector<sim::Topic>& v, sim::Topic t) {

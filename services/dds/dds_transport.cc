@@ -1,6 +1,7 @@
 // Every Fast DDS include of vigil lives in this file (each such translation unit costs ~6 s to
 // compile).
 #include "services/dds/dds_transport.h"
+#include "services/dds/endpoints.h"
 
 #include <array>
 #include <atomic>
@@ -259,8 +260,6 @@ std::unique_ptr<fdds::DataReaderListener> ListenerOf(DdsTransport::Impl* impl, s
   return nullptr;
 }
 
-std::string TopicPath(sim::Topic t) { return std::string("vigil/") + sim::TopicName(t); }
-
 struct WriteVisitor {
   fdds::DataWriter* w;
   const sim::Envelope& e;
@@ -318,12 +317,12 @@ DdsTransport::DdsTransport(int domain, const std::string& name, const std::strin
   }
   fdds::TypeSupport config_type(new vigil_idl::MissionConfigPubSubType());
   config_type.register_type(impl_->participant);
-  impl_->config_topic = impl_->participant->create_topic(
-      "vigil/MissionConfig", config_type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+  impl_->config_topic = impl_->participant->create_topic(kConfigTopic, config_type.get_type_name(),
+                                                         fdds::TOPIC_QOS_DEFAULT);
   fdds::TypeSupport control_type(new vigil_idl::ControlPubSubType());
   control_type.register_type(impl_->participant);
   impl_->control_topic = impl_->participant->create_topic(
-      "vigil/Control", control_type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+      kControlTopic, control_type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
   impl_->own_origin = PrefixText(impl_->participant->guid().guidPrefix);
 }
 

@@ -1,0 +1,57 @@
+#include "services/dds/endpoints.h"
+
+#include <algorithm>
+
+namespace vigil::ddsbus {
+
+std::string TopicPath(sim::Topic t) { return std::string("vigil/") + sim::TopicName(t); }
+
+Endpoints EndpointsOf(const sim::ProcessSpec& p, const sim::MissionSpec& spec) {
+  sim::ProcessHost host(p.name, p.role == sim::Role::kWorld, sim::MakeComponents(p, spec, nullptr));
+  Endpoints e{host.Publications(), host.Subscriptions()};
+  const sim::Topic extra = p.role == sim::Role::kWorld ? sim::Topic::kStepDone : sim::Topic::kClock;
+  if (std::find(e.subs.begin(), e.subs.end(), extra) == e.subs.end()) e.subs.push_back(extra);
+  return e;
+}
+
+namespace {
+
+std::vector<std::string> Paths(const std::vector<sim::Topic>& topics) {
+  std::vector<std::string> out;
+  for (const auto t : topics) out.push_back(TopicPath(t));
+  return out;
+}
+
+}  // namespace
+
+std::vector<security::AccessGrant> AccessGrants(const sim::MissionSpec& spec) {
+  std::vector<security::AccessGrant> grants;
+  for (const auto& p : sim::PlanProcesses(spec)) {
+    const auto e = EndpointsOf(p, spec);
+    security::AccessGrant g{p.name, Paths(e.pubs), Paths(e.subs)};
+    g.subscribe.push_back(kControlTopic);
+    if (p.role == sim::Role::kWorld) {
+      g.publish.push_back(kConfigTopic);
+      g.publish.push_back(kControlTopic);
+      g.subscribe.push_back(kConfigTopic);  // to see an older run on the domain
+    } else {
+      g.publish.push_back(TopicPath(sim::Topic::kStepDone));
+      g.subscribe.push_back(kConfigTopic);
+    }
+    grants.push_back(std::move(g));
+  }
+  grants.push_back({kLauncher, {kControlTopic}, {TopicPath(sim::Topic::kClock)}});
+  security::AccessGrant observer{kObserver, {}, {kConfigTopic, kControlTopic}};
+  for (int i = 0; i < sim::kTopicCount; ++i)
+    observer.subscribe.push_back(TopicPath(static_cast<sim::Topic>(i)));
+  grants.push_back(std::move(observer));
+  for (auto& g : grants) {
+    for (auto* v : {&g.publish, &g.subscribe}) {
+      std::sort(v->begin(), v->end());
+      v->erase(std::unique(v->begin(), v->end()), v->end());
+    }
+  }
+  return grants;
+}
+
+}  // namespace vigil::ddsbus

@@ -1,0 +1,40 @@
+#pragma once
+/// \file
+/// What each participant of a plan writes and reads over DDS: the lock-step topics of its
+/// components plus the run's side topics (vigil/MissionConfig, vigil/Control). One source for the
+/// start-up matching check (dds_process.cc) and for the access grants of a secure set.
+
+#include <string>
+#include <vector>
+
+#include "services/security/access_grant.h"
+#include "sim/envelope.h"
+#include "sim/mission_spec.h"
+#include "sim/process_plan.h"
+
+namespace vigil::ddsbus {
+
+/// DDS topic name of a lock-step topic ("vigil/AgentState").
+std::string TopicPath(sim::Topic t);
+inline constexpr const char* kConfigTopic = "vigil/MissionConfig";
+inline constexpr const char* kControlTopic = "vigil/Control";
+
+/// The lock-step topics a plan entry writes and reads (its components' topics plus Clock for a
+/// member, StepDone for the world).
+struct Endpoints {
+  std::vector<sim::Topic> pubs, subs;
+};
+Endpoints EndpointsOf(const sim::ProcessSpec& p, const sim::MissionSpec& spec);
+
+/// Names of the participants that are not in the plan but take part in a set.
+inline constexpr const char* kLauncher = "launcher";  ///< vigil launch: reads Clock, writes Control
+inline constexpr const char* kObserver = "observer";  ///< reads every topic, writes nothing
+
+/// Access grants of every participant of `spec`'s plan, plus the launcher and one observer: the
+/// world alone writes Clock, WorldState, MissionEvent and MissionConfig; the planner alone writes
+/// AgentCommand; agents write AgentState and SensorQuery; sensors write SensorReport; the logger
+/// and the observer only read; every member writes StepDone and reads Clock and MissionConfig;
+/// the world and the launcher write Control, the world and the members read it.
+std::vector<security::AccessGrant> AccessGrants(const sim::MissionSpec& spec);
+
+}  // namespace vigil::ddsbus
