@@ -19,10 +19,12 @@
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/publisher/qos/PublisherQos.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <sstream>
 
@@ -63,11 +65,32 @@ struct DdsTransport::Impl {
   fdds::DataReader* control_reader = nullptr;
   std::unique_ptr<fdds::DomainParticipantListener> participant_listener;
   std::string reader_profile = "vigil_reader";
+  /// The partition each remote writer publishes in, by writer GUID, from discovery (which runs
+  /// before the writer is matched, so before its first sample). Under DDS Security a
+  /// participant's permissions allow one partition, its own name: so a sample's source stamp is
+  /// checked against the certificate behind it (docs/security.md).
+  std::map<std::string, std::string> writer_partition;
 
-  void Push(sim::Envelope e, std::string origin) {
+  /// The source check: the partition of the writer of a sample must be the sample's source
+  /// stamp (and the payload must agree with it). A sample that fails is counted and dropped.
+  bool Admit(const std::string& writer, const std::string& source, const std::string& why_not) {
+    const auto it = writer_partition.find(writer);
+    const std::string partition = it == writer_partition.end() ? "(unknown)" : it->second;
+    std::string reason;
+    if (partition != source)
+      reason = "stamped '" + source + "' by a writer in partition '" + partition + "'";
+    else if (!why_not.empty())
+      reason = why_not;
+    if (reason.empty()) return true;
+    if (rx.refused[reason]++ == 0) rx.problems.push_back("refused a sample " + reason);
+    return false;
+  }
+
+  void Push(sim::Envelope e, std::string origin, const std::string& writer) {
     {
       std::lock_guard<std::mutex> lock(mu);
       if (origin == own_origin) return;
+      if (!Admit(writer, e.source, SourceDisagreement(e))) return;
       e.rx_wall_ns = sim::WallNanos();
       e.origin = std::move(origin);
       if (const auto* d = std::get_if<sim::StepDone>(&e.payload); d && d->step == kReadyStep) {
@@ -100,6 +123,19 @@ std::string OriginOf(const eprosima::fastrtps::rtps::InstanceHandle_t& handle);
 // The writer's participant (the publication handle is the writer's GUID).
 std::string OriginOf(const fdds::SampleInfo& info) { return OriginOf(info.publication_handle); }
 
+std::string GuidText(const eprosima::fastrtps::rtps::GUID_t& guid) {
+  std::ostringstream os;
+  os << guid;
+  return os.str();
+}
+
+// The writer itself (its whole GUID), the key of DdsTransport::Impl::writer_partition.
+std::string WriterOf(const fdds::SampleInfo& info) {
+  eprosima::fastrtps::rtps::GUID_t guid;
+  eprosima::fastrtps::rtps::iHandle2GUID(guid, info.publication_handle);
+  return GuidText(guid);
+}
+
 std::string OriginOf(const eprosima::fastrtps::rtps::InstanceHandle_t& handle) {
   eprosima::fastrtps::rtps::GUID_t guid;
   eprosima::fastrtps::rtps::iHandle2GUID(guid, handle);
@@ -114,7 +150,7 @@ class SampleListener : public fdds::DataReaderListener {
     T sample;
     fdds::SampleInfo info;
     while (reader->take_next_sample(&sample, &info) == RC::RETCODE_OK)
-      if (info.valid_data) impl_->Push(FromIdl(sample), OriginOf(info));
+      if (info.valid_data) impl_->Push(FromIdl(sample), OriginOf(info), WriterOf(info));
   }
   void on_liveliness_changed(fdds::DataReader*, const fdds::LivelinessChangedStatus& s) override {
     // Informational only: a paused process loses liveliness and regains it (not a loss).
@@ -160,6 +196,7 @@ class ConfigListener : public fdds::DataReaderListener {
       if (!info.valid_data) continue;
       {
         std::lock_guard<std::mutex> lock(impl_->mu);
+        if (!impl_->Admit(WriterOf(info), "world", "")) continue;
         auto c = ConfigFromIdl(sample);
         c.origin = OriginOf(info);
         impl_->rx.configs[c.run_id] = std::move(c);
@@ -182,6 +219,12 @@ class ControlListener : public fdds::DataReaderListener {
       if (!info.valid_data) continue;
       {
         std::lock_guard<std::mutex> lock(impl_->mu);
+        // "died" notes come from the launcher, "lost" notes from the world.
+        const auto w = impl_->writer_partition.find(WriterOf(info));
+        const std::string from = w != impl_->writer_partition.end() && w->second == kLauncher
+                                     ? std::string(kLauncher)
+                                     : std::string("world");
+        if (!impl_->Admit(WriterOf(info), from, "")) continue;
         auto c = ControlFromIdl(sample);
         c.origin = OriginOf(info);
         if (c.origin != impl_->own_origin) impl_->rx.notes.push_back(std::move(c));
@@ -210,6 +253,18 @@ class ParticipantListener : public fdds::DomainParticipantListener {
           info.status == S::REMOVED_PARTICIPANT ? "left the domain" : "participant lease expired";
     }
     impl_->cv.notify_all();
+  }
+  void on_publisher_discovery(fdds::DomainParticipant*,
+                              eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
+    using S = eprosima::fastrtps::rtps::WriterDiscoveryInfo;
+    const auto& names = info.info.m_qos.m_partition.names();
+    std::lock_guard<std::mutex> lock(impl_->mu);
+    const std::string key = GuidText(info.info.guid());
+    if (info.status == S::REMOVED_WRITER)
+      impl_->writer_partition.erase(key);
+    else  // one partition, the writer's participant name; anything else fails the source check
+      impl_->writer_partition[key] =
+          names.size() == 1 ? names.front() : "(" + std::to_string(names.size()) + " partitions)";
   }
 
  private:
@@ -273,7 +328,7 @@ struct WriteVisitor {
 }  // namespace
 
 DdsTransport::DdsTransport(int domain, const std::string& name, const std::string& profile_file,
-                           double lease_seconds, int participant_id)
+                           double lease_seconds, int participant_id, const Properties& security)
     : impl_(std::make_unique<Impl>()), name_(name) {
   impl_->self = name;
   if (domain < 0 || domain > 232)
@@ -299,16 +354,31 @@ DdsTransport::DdsTransport(int domain, const std::string& name, const std::strin
         static_cast<std::int32_t>(ns / 1000000000), static_cast<std::uint32_t>(ns % 1000000000));
   }
   if (participant_id >= 0) qos.wire_protocol().participant_id = participant_id;
+  for (const auto& [key, value] : security) qos.properties().properties().emplace_back(key, value);
   impl_->participant_listener = std::make_unique<ParticipantListener>(impl_.get());
   impl_->participant =
       factory->create_participant(static_cast<fdds::DomainId_t>(domain), qos,
                                   impl_->participant_listener.get(), fdds::StatusMask::none());
+  if (impl_->participant == nullptr && !security.empty())
+    throw std::runtime_error(
+        "DDS Security refused this participant's files (Fast DDS printed why above); check them "
+        "with `vigil security check DIR " +
+        name + "`");
   if (impl_->participant == nullptr)
     throw std::runtime_error("cannot create a DDS participant on domain " + std::to_string(domain) +
                              " (check the profile's transports; leftover /dev/shm/fastrtps_* files "
                              "can be removed with `fastdds shm clean`)");
-  impl_->publisher = impl_->participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
-  impl_->subscriber = impl_->participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  // Every writer publishes in one partition, its participant's name; readers take every
+  // partition and check that a sample's source stamp is its writer's partition (docs/protocol.md).
+  fdds::PublisherQos pub_qos = fdds::PUBLISHER_QOS_DEFAULT;
+  pub_qos.partition().push_back(name.c_str());
+  impl_->publisher = impl_->participant->create_publisher(pub_qos);
+  fdds::SubscriberQos sub_qos = fdds::SUBSCRIBER_QOS_DEFAULT;
+  sub_qos.partition().push_back("*");
+  impl_->subscriber = impl_->participant->create_subscriber(sub_qos);
+  if (impl_->publisher == nullptr || impl_->subscriber == nullptr)
+    throw std::runtime_error("cannot publish in partition '" + name +
+                             "' or read every partition (refused by access control?)");
   for (int t = 0; t < sim::kTopicCount; ++t) {
     auto type = TypeOf(static_cast<sim::Topic>(t));
     type.register_type(impl_->participant);
@@ -358,11 +428,6 @@ DdsTransport::~DdsTransport() {
     impl_->participant->delete_contained_entities();
     fdds::DomainParticipantFactory::get_instance()->delete_participant(impl_->participant);
   }
-}
-
-void DdsTransport::SetName(const std::string& name) {
-  std::lock_guard<std::mutex> lock(impl_->mu);
-  name_ = impl_->self = name;
 }
 
 void DdsTransport::SubscribeConfig() {

@@ -41,6 +41,9 @@ struct Received {
   std::vector<ControlNote> notes;            ///< vigil/Control samples, in arrival order
   std::map<std::string, RunConfig> configs;  ///< every MissionConfig seen, by run id
   std::uint64_t floor = 0;  ///< samples stamped below this step are stale and not kept
+  /// Samples dropped by the source check, by reason (a forged stamp, a payload naming another
+  /// participant): counted, never kept.
+  std::map<std::string, std::uint64_t> refused;
 };
 
 class DdsTransport {
@@ -52,15 +55,18 @@ class DdsTransport {
   /// `participant_id` >= 0 fixes the participant id (its ports) instead of the first free one: a
   /// respawned process must not take the ports of the one that died while the others still keep
   /// the dead one (until its lease expires, a newcomer on those ports is never discovered).
+  /// `security`: the DDS Security participant properties (dds.sec.*) of a secure set, empty for
+  /// a plain one. Every writer publishes in the partition `name`; readers take every partition
+  /// and drop a sample whose source stamp is not its writer's partition (Received::refused).
+  using Properties = std::vector<std::pair<std::string, std::string>>;
   DdsTransport(int domain, const std::string& name, const std::string& profile_file,
-               double lease_seconds = 0.0, int participant_id = -1);
+               double lease_seconds = 0.0, int participant_id = -1,
+               const Properties& security = {});
   ~DdsTransport();
   DdsTransport(const DdsTransport&) = delete;
   DdsTransport& operator=(const DdsTransport&) = delete;
 
   const std::string& name() const { return name_; }
-  /// The process's name once known (members learn theirs from the plan); own samples are ignored.
-  void SetName(const std::string& name);
 
   /// Reader of the transient-local MissionConfig (members) or its writer (the world).
   void SubscribeConfig();

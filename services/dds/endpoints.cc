@@ -14,6 +14,20 @@ Endpoints EndpointsOf(const sim::ProcessSpec& p, const sim::MissionSpec& spec) {
   return e;
 }
 
+std::string SourceDisagreement(const sim::Envelope& e) {
+  const std::string& src = e.source;
+  auto agent_is = [&](std::uint32_t id) {
+    return src == sim::ParticipantName(sim::Role::kAgent, {id});
+  };
+  if (const auto* d = std::get_if<sim::StepDone>(&e.payload); d && d->participant != src)
+    return "StepDone of '" + d->participant + "' stamped by '" + src + "'";
+  if (const auto* a = std::get_if<sim::AgentState>(&e.payload); a && !agent_is(a->agent))
+    return "AgentState of agent " + std::to_string(a->agent) + " stamped by '" + src + "'";
+  if (const auto* q = std::get_if<sim::SensorQuery>(&e.payload); q && !agent_is(q->agent))
+    return "SensorQuery of agent " + std::to_string(q->agent) + " stamped by '" + src + "'";
+  return "";
+}
+
 namespace {
 
 std::vector<std::string> Paths(const std::vector<sim::Topic>& topics) {

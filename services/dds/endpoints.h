@@ -26,6 +26,11 @@ struct Endpoints {
 };
 Endpoints EndpointsOf(const sim::ProcessSpec& p, const sim::MissionSpec& spec);
 
+/// Why a sample's payload disagrees with its source stamp ("" when it agrees): a StepDone of
+/// another participant, an AgentState or SensorQuery of another agent. Readers drop such samples
+/// (with the partition check in DdsTransport, a participant can speak only as itself).
+std::string SourceDisagreement(const sim::Envelope& e);
+
 /// Names of the participants that are not in the plan but take part in a set.
 inline constexpr const char* kLauncher = "launcher";  ///< vigil launch: reads Clock, writes Control
 inline constexpr const char* kObserver = "observer";  ///< reads every topic, writes nothing

@@ -41,8 +41,9 @@ vigil_idl::MissionEvent ToIdl(const sim::Envelope& e, const sim::MissionEvent& m
 sim::Envelope FromIdl(const vigil_idl::WorldState& m);
 sim::Envelope FromIdl(const vigil_idl::MissionEvent& m);
 
-/// MissionConfig.protocol_version of this build (2: Clock.dropped/joined/resume, vigil/Control).
-inline constexpr std::uint32_t kProtocolVersion = 2;
+/// MissionConfig.protocol_version of this build (2: Clock.dropped/joined/resume, vigil/Control;
+/// 3: every writer publishes in the partition named like its participant, readers check it).
+inline constexpr std::uint32_t kProtocolVersion = 3;
 
 /// The run's configuration as the world announces it (MissionConfig topic).
 struct RunConfig {

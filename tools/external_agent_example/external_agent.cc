@@ -1,7 +1,10 @@
 // An external mobile agent for a vigil process set (central variant): it takes the place of
 // "agent/ID", flies where the planner sends it, and follows the lock-step protocol of
-// docs/protocol.md. Only the IDL-generated types and Fast DDS are used.
+// docs/protocol.md (version 3). Only the IDL-generated types and Fast DDS are used.
 //   usage: vigil_external_agent --id ID [--domain N] [--profile deploy/profiles/vigil.xml]
+//                               [--security DIR]
+// --security DIR: join a secure set with the files `vigil security init ... --external agent/ID`
+// wrote to DIR (ca_cert.pem, cert.pem, key.pem, governance.p7s, permissions.p7s).
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
@@ -19,10 +22,12 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/publisher/qos/PublisherQos.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include "vigilPubSubTypes.h"
@@ -114,6 +119,7 @@ int main(int argc, char** argv) {
   int domain = 17;
   unsigned id = 0;
   std::string profile = "deploy/profiles/vigil.xml";
+  std::string security;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--domain"))
       domain = std::atoi(argv[i + 1]);
@@ -121,6 +127,8 @@ int main(int argc, char** argv) {
       id = static_cast<unsigned>(std::atoi(argv[i + 1]));
     else if (!std::strcmp(argv[i], "--profile"))
       profile = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--security"))
+      security = argv[i + 1];
   }
   if (id == 0) {
     std::fprintf(stderr, "usage: vigil_external_agent --id ID [--domain N] [--profile FILE]\n");
@@ -138,10 +146,39 @@ int main(int argc, char** argv) {
   DomainParticipantQos pqos;
   factory->get_participant_qos_from_profile("vigil_participant", pqos);
   pqos.name(me);
+  if (!security.empty()) {
+    // DDS Security: the builtin plugins, with this agent's identity and permissions.
+    const std::string f = "file:" + security + "/";
+    auto& props = pqos.properties().properties();
+    props.emplace_back("dds.sec.auth.plugin", "builtin.PKI-DH");
+    props.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_ca", f + "ca_cert.pem");
+    props.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_certificate", f + "cert.pem");
+    props.emplace_back("dds.sec.auth.builtin.PKI-DH.private_key", f + "key.pem");
+    props.emplace_back("dds.sec.access.plugin", "builtin.Access-Permissions");
+    props.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions_ca",
+                       f + "ca_cert.pem");
+    props.emplace_back("dds.sec.access.builtin.Access-Permissions.governance",
+                       f + "governance.p7s");
+    props.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions",
+                       f + "permissions.p7s");
+    props.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+  }
   DomainParticipant* part = factory->create_participant(domain, pqos);
-  if (part == nullptr) return 1;
-  Publisher* pub = part->create_publisher(PUBLISHER_QOS_DEFAULT);
-  Subscriber* sub = part->create_subscriber(SUBSCRIBER_QOS_DEFAULT);
+  if (part == nullptr) {
+    std::fprintf(stderr, "%s: cannot create the participant%s\n", me.c_str(),
+                 security.empty() ? "" : " (DDS Security refused the files in --security)");
+    return 1;
+  }
+  // Protocol 3: our writers publish in the partition named like us (readers check every sample's
+  // source stamp against it; in a secure set our permissions allow only that partition); we read
+  // every partition.
+  PublisherQos pub_qos = PUBLISHER_QOS_DEFAULT;
+  pub_qos.partition().push_back(me.c_str());
+  Publisher* pub = part->create_publisher(pub_qos);
+  SubscriberQos sub_qos = SUBSCRIBER_QOS_DEFAULT;
+  sub_qos.partition().push_back("*");
+  Subscriber* sub = part->create_subscriber(sub_qos);
+  if (pub == nullptr || sub == nullptr) return 1;
   auto topic = [&](const char* name, TopicDataType* t) {
     TypeSupport ts(t);
     ts.register_type(part);
@@ -176,6 +213,11 @@ int main(int argc, char** argv) {
   {
     std::lock_guard<std::mutex> lock(in.mu);
     cfg = in.config;
+  }
+  if (cfg.protocol_version() != 3) {
+    std::fprintf(stderr, "%s: the world speaks protocol %u; this example speaks 3\n", me.c_str(),
+                 cfg.protocol_version());
+    return 2;
   }
   const vigil_idl::MobileConfig* mine = nullptr;
   for (const auto& m : cfg.mobile())
