@@ -11,7 +11,7 @@ target_link_libraries(vigil_convert PUBLIC vigil_core vigil_sim vigil_proto
 vigil_warnings(vigil_convert)
 
 # DDS transport and the process executables live in services/dds and services/bin when present.
-foreach(sub os dds bin)
+foreach(sub os security dds bin)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt")
     add_subdirectory(${sub})
   endif()

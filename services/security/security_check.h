@@ -1,0 +1,34 @@
+#pragma once
+/// \file
+/// The start-up check of a secure participant: before creating its DDS participant, a vigil
+/// process checks its security files and refuses to start (exit 2) with a message naming the file
+/// and what was expected, instead of the DDS plugins' terse log line and a participant that
+/// silently matches nobody.
+
+#include <ctime>
+#include <optional>
+#include <string>
+
+#include "services/security/participant_files.h"
+
+namespace vigil::security {
+
+/// What is wrong with one participant's security files.
+struct Problem {
+  std::string file;    ///< the file at fault
+  std::string reason;  ///< what is wrong and what was expected
+  /// "FILE: REASON".
+  std::string Message() const { return file + ": " + reason; }
+};
+
+/// Checks, in this order: every file exists and is readable; both CA certificates parse and are
+/// valid at `now`; the identity certificate parses, is valid at `now`, was issued by the identity
+/// CA and has CN = `participant`; the private key parses and belongs to the certificate; the
+/// governance and the permissions are S/MIME documents signed by the permissions CA; the
+/// permissions name the certificate's subject and their validity includes `now`. The first problem
+/// found, or nullopt when the participant can start.
+std::optional<Problem> CheckParticipant(const ParticipantFiles& files,
+                                        const std::string& participant,
+                                        std::time_t now = std::time(nullptr));
+
+}  // namespace vigil::security
