@@ -56,6 +56,18 @@ foreach(dir ${_areas})
   endif()
 endforeach()
 
+# The intruder of the security tests: a participant written only against the IDL types and Fast
+# DDS that reads every topic and forges samples (tests/dds/intruder.cc).
+if(TARGET vigil_dds AND TARGET vigil_test_dds)
+  add_executable(vigil_test_intruder dds/intruder.cc)
+  target_link_libraries(vigil_test_intruder PRIVATE vigil_idl vigil_security
+                                                    nlohmann_json::nlohmann_json)
+  vigil_warnings(vigil_test_intruder)
+  add_dependencies(vigil_test_dds vigil_test_intruder)
+  target_compile_definitions(vigil_test_dds
+                             PRIVATE VIGIL_INTRUDER="$<TARGET_FILE:vigil_test_intruder>")
+endif()
+
 if(VIGIL_BUILD_BENCHMARKS)
   file(GLOB _bench_srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cc")
   if(_bench_srcs)

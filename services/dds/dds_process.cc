@@ -20,6 +20,8 @@
 #include "services/io/json_message.h"
 #include "services/io/recording.h"
 #include "services/os/process_log.h"
+#include "services/security/participant_files.h"
+#include "services/security/security_check.h"
 #include "services/os/scoped_interrupt.h"
 #include "sim/lockstep.h"
 
@@ -142,8 +144,18 @@ void Note(const std::string& what) { spdlog::info("{}", what); }
 /// arguments, 1: anything else), else 0.
 int OpenTransport(const ProcessOptions& o, const std::string& self,
                   std::unique_ptr<DdsTransport>* tr) {
+  DdsTransport::Properties security;
+  if (!o.security_dir.empty()) {
+    // Our own check first: it names the file and the reason, where the plugins only log a line
+    // and leave a participant that matches nobody.
+    const auto files = security::FilesFor(o.security_dir, self);
+    if (const auto problem = security::CheckParticipant(files, self))
+      return Fail("security: " + problem->Message(), 2);
+    security = security::SecurityProperties(files);
+  }
   try {
-    *tr = std::make_unique<DdsTransport>(o.domain, self, o.profile, o.lease, o.participant_id);
+    *tr = std::make_unique<DdsTransport>(o.domain, self, o.profile, o.lease, o.participant_id,
+                                         security);
   } catch (const std::invalid_argument& e) {
     return Fail(e.what(), 2);
   } catch (const std::exception& e) {
@@ -360,7 +372,6 @@ int RunWorld(const ProcessOptions& o) {
         1);
   }
   tr->With([&](Received& rx) {
-    rx.problems.clear();
     members.BindAll(rx);
   });
 
@@ -709,6 +720,8 @@ int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const Proce
         return last_loss != SteadyClock::time_point{} && SecondsSince(last_loss) < lease + 2 &&
                SecondsSince(since) > 0.02;
       });
+      if (const double waited = SecondsSince(since); waited > 0.01)
+        spdlog::debug("step {}: acknowledgements took {:.1f} ms", next, waited * 1e3);
     }
     PublishAll(*tr, host, {done});
     if (clock.final) {

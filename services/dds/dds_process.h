@@ -35,6 +35,9 @@ struct ProcessOptions {
   std::string run_id;  ///< the run to take part in (vigil launch passes it); empty: the first seen
   double lease = 0.0;  ///< participant lease in seconds (0: the profile's)
   int participant_id = -1;  ///< DDS participant id (its ports); -1: the first free one
+  /// A secure set's security directory (vigil security init); empty: plain DDS. The process
+  /// checks its files (exit 2 naming the file and the reason) and joins with DDS Security.
+  std::string security_dir;
   // world only
   std::string scenario;
   std::string variant;              ///< overrides the scenario's runtime.variant when set

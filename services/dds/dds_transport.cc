@@ -28,6 +28,8 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <sstream>
 
+#include <spdlog/spdlog.h>
+
 #include "vigilPubSubTypes.h"
 
 namespace vigil::ddsbus {
@@ -82,7 +84,7 @@ struct DdsTransport::Impl {
     else if (!why_not.empty())
       reason = why_not;
     if (reason.empty()) return true;
-    if (rx.refused[reason]++ == 0) rx.problems.push_back("refused a sample " + reason);
+    if (rx.refused[reason]++ == 0) spdlog::warn("refused a sample {} (the first of its kind)", reason);
     return false;
   }
 
@@ -101,13 +103,9 @@ struct DdsTransport::Impl {
     }
     cv.notify_all();
   }
-  void Problem(const std::string& text) {
-    {
-      std::lock_guard<std::mutex> lock(mu);
-      rx.problems.push_back(text);
-    }
-    cv.notify_all();
-  }
+  /// Liveliness, matching and authentication changes: logged (spdlog is thread-safe and calls
+  /// nothing of Fast DDS, so listeners may log).
+  static void Problem(const std::string& text) { spdlog::debug("{}", text); }
 };
 
 namespace {
@@ -246,6 +244,9 @@ class ParticipantListener : public fdds::DomainParticipantListener {
       fdds::DomainParticipant*,
       eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
     using S = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
+    if (info.status == S::DISCOVERED_PARTICIPANT)
+      spdlog::debug("discovered participant '{}' {}", info.info.m_participantName.to_string(),
+                    PrefixText(info.info.m_guid.guidPrefix));
     if (info.status != S::REMOVED_PARTICIPANT && info.status != S::DROPPED_PARTICIPANT) return;
     {
       std::lock_guard<std::mutex> lock(impl_->mu);
@@ -254,6 +255,19 @@ class ParticipantListener : public fdds::DomainParticipantListener {
     }
     impl_->cv.notify_all();
   }
+#if HAVE_SECURITY
+  // DDS Security: a remote participant passed or failed the handshake (logged: a participant
+  // that never authenticates is the usual cause of "missing: NAME" in a secure set).
+  void onParticipantAuthentication(
+      fdds::DomainParticipant*,
+      eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override {
+    using A = eprosima::fastrtps::rtps::ParticipantAuthenticationInfo;
+    if (info.status == A::AUTHORIZED_PARTICIPANT)
+      spdlog::debug("authenticated {}", PrefixText(info.guid.guidPrefix));
+    else
+      spdlog::warn("refused by DDS Security: participant {}", PrefixText(info.guid.guidPrefix));
+  }
+#endif
   void on_publisher_discovery(fdds::DomainParticipant*,
                               eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
     using S = eprosima::fastrtps::rtps::WriterDiscoveryInfo;
@@ -360,7 +374,7 @@ DdsTransport::DdsTransport(int domain, const std::string& name, const std::strin
       factory->create_participant(static_cast<fdds::DomainId_t>(domain), qos,
                                   impl_->participant_listener.get(), fdds::StatusMask::none());
   if (impl_->participant == nullptr && !security.empty())
-    throw std::runtime_error(
+    throw std::invalid_argument(
         "DDS Security refused this participant's files (Fast DDS printed why above); check them "
         "with `vigil security check DIR " +
         name + "`");

@@ -36,7 +36,6 @@ struct Received {
   std::map<std::uint64_t, std::vector<sim::Envelope>> by_step;
   std::map<std::string, ReadyNote> ready;  ///< latest ready announcement per participant name
   std::uint64_t ready_count = 0;
-  std::vector<std::string> problems;         ///< liveliness / matching changes, as text (logs)
   std::map<std::string, std::string> gone;   ///< participants (by origin) that left: why
   std::vector<ControlNote> notes;            ///< vigil/Control samples, in arrival order
   std::map<std::string, RunConfig> configs;  ///< every MissionConfig seen, by run id

@@ -15,7 +15,7 @@ namespace {
 void Usage(sim::Role role) {
   std::cerr << "usage: vigil-" << sim::RoleName(role)
             << " [--domain N] [--profile FILE] [--discovery-timeout S] [--run-id ID] [--lease S]"
-               " [--participant-id N] [--log-level LEVEL]";
+               " [--participant-id N] [--log-level LEVEL] [--security DIR]";
   switch (role) {
     case sim::Role::kWorld:
       std::cerr
@@ -36,7 +36,8 @@ void Usage(sim::Role role) {
   }
   std::cerr << "\n(one participant of a vigil process set; `vigil launch` starts them all;\n"
                " --join 1: take up a place in a running set; --resume 1: a respawned logger\n"
-               " appends to RUN.vrec what its predecessor missed; LEVEL: "
+               " appends to RUN.vrec what its predecessor missed; --security DIR: join a secure\n"
+               " set with DIR's files (vigil security init); LEVEL: "
             << proclog::LevelNames() << ", default info)\n";
 }
 
@@ -91,7 +92,9 @@ int ProcessMain(int argc, char** argv, sim::Role role) {
         return 2;
       }
       level = *parsed;
-    } else if (flag == "--run-id")
+    } else if (flag == "--security")
+      o.security_dir = v;
+    else if (flag == "--run-id")
       o.run_id = v;
     else if (flag == "--participant-id")
       ok = Number(v, &x) && x >= 0 && x < 64, o.participant_id = static_cast<int>(x);

@@ -88,15 +88,18 @@ std::string GovernanceXml(const DomainRange& domains) {
        "  <domain_access_rules>\n"
        "    <domain_rule>\n";
   Domains(x, domains, "      ");
+  // Endpoint discovery goes over the plain builtin endpoints, inside RTPS messages that
+  // rtps_protection_kind ENCRYPT encrypts: with discovery protection on as well, Fast DDS 2.9.1
+  // left some of the 66 pairs of an 11-process set unmatched in every try (docs/security.md).
   x << "      <allow_unauthenticated_participants>false</allow_unauthenticated_participants>\n"
        "      <enable_join_access_control>true</enable_join_access_control>\n"
-       "      <discovery_protection_kind>ENCRYPT</discovery_protection_kind>\n"
+       "      <discovery_protection_kind>NONE</discovery_protection_kind>\n"
        "      <liveliness_protection_kind>ENCRYPT</liveliness_protection_kind>\n"
        "      <rtps_protection_kind>ENCRYPT</rtps_protection_kind>\n"
        "      <topic_access_rules>\n"
        "        <topic_rule>\n"
        "          <topic_expression>*</topic_expression>\n"
-       "          <enable_discovery_protection>true</enable_discovery_protection>\n"
+       "          <enable_discovery_protection>false</enable_discovery_protection>\n"
        "          <enable_liveliness_protection>true</enable_liveliness_protection>\n"
        "          <enable_read_access_control>true</enable_read_access_control>\n"
        "          <enable_write_access_control>true</enable_write_access_control>\n"

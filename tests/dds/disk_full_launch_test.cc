@@ -17,7 +17,7 @@ TEST(DiskFullLaunch, TheLoggerFailsCleanlyAndTheLauncherSaysWhy) {
   if (!disk.mounted()) GTEST_SKIP() << disk.why();
   const auto r = test::RunVigil({"launch", test::SourcePath("sim/scenarios/visitation-team.json"),
                                  "--domain", "141", "--out", disk.File("out"), "--profile",
-                                 test::SourcePath("deploy/profiles/vigil.xml")});
+                                 test::SourcePath("deploy/profiles/vigil.xml"), "--insecure"});
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
   EXPECT_NE(r.err.find("process logger failed (exit code 1)"), std::string::npos)
       << "the logger must exit, not abort: " << r.err;

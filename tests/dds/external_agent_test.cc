@@ -21,7 +21,7 @@ TEST(ExternalAgent, JoinsACentralSetAsAgent2AndVisitsWhereThePlannerSendsIt) {
   const auto bg = test::RunShell("{ " + std::string(VIGIL_CLI) + " launch " +
                                  test::SourcePath("sim/scenarios/visitation-team.json") +
                                  " --variant central --domain 127 --mission-time 30 "
-                                 "--discovery-timeout 90 --external agent/2 --out " +
+                                 "--discovery-timeout 90 --insecure --external agent/2 --out " +
                                  dir.path() + " --profile " + profile + " > " +
                                  dir.File("launch.out") + " 2> " + dir.File("launch.err") +
                                  "; echo $? > " + dir.File("launch.rc") + "; } & echo $!");

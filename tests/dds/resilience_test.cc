@@ -189,7 +189,8 @@ TEST(SecondSet, ASecondWorldOnTheDomainIsRefusedAndTheRunningSetNeverNotices) {
   ScratchDir dir2("second-launch");
   const auto l2 =
       RunVigil({"launch", SourcePath(kScenario), "--domain", "138", "--mission-time", "5",
-                "--discovery-timeout", "20", "--out", dir2.path(), "--profile", Profile()});
+                "--discovery-timeout", "20", "--out", dir2.path(), "--profile", Profile(),
+                "--insecure"});
   EXPECT_EQ(l2.exit_code, 1);
   EXPECT_NE(l2.err.find("domain 138 is in use"), std::string::npos) << l2.err;
   ASSERT_EQ(WaitExit(launcher, 120), 0);

@@ -48,7 +48,8 @@ inline test::CommandResult Launch(const test::ScratchDir& dir, int domain,
                                       "--out",
                                       dir.path(),
                                       "--profile",
-                                      Profile()};
+                                      Profile(),
+                                      "--insecure"};
   auto all = args;
   all.insert(all.end(), extra.begin(), extra.end());
   auto r = test::RunVigil(all);
@@ -70,7 +71,7 @@ inline int LaunchInBackground(const test::ScratchDir& dir, int domain,
       test::RunShell("(" + std::string(VIGIL_CLI) + " launch " + test::SourcePath(scenario) +
                      " --domain " + std::to_string(domain) + " --mission-time " + mission_time +
                      " --discovery-timeout 90 --out " + dir.path() + " --profile " + Profile() +
-                     extra + " > " + dir.File("launch.out") + " 2> " + dir.File("launch.err") +
+                     " --insecure" + extra + " > " + dir.File("launch.out") + " 2> " + dir.File("launch.err") +
                      "; echo $? > " + dir.File("launch.exit") + ") > /dev/null 2>&1 & echo $!");
   return std::stoi(r.out);
 }

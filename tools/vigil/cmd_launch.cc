@@ -25,6 +25,7 @@
 
 #include "services/convert/runtime_convert.h"
 #include "services/dds/dds_transport.h"
+#include "services/dds/endpoints.h"
 #include "services/io/input_error.h"
 #include "services/io/json_message.h"
 #include "services/os/scoped_interrupt.h"
@@ -34,6 +35,7 @@
 #include "tools/common/output.h"
 #include "tools/common/run_summary.h"
 #include "tools/vigil/command.h"
+#include "tools/vigil/launch_security.h"
 #include "tools/vigil/shm_cleanup.h"
 
 namespace vigil::cmd {
@@ -129,7 +131,8 @@ int Launch(const std::vector<std::string>& args) {
   cli::ArgParser p("vigil launch",
                    "run a mission as a DDS process set (one process per participant)");
   std::string scenario, variant, out_dir = "out/launch", profile, json_path, external, faults;
-  std::string log_level = "info";
+  std::string log_level = "info", secure_dir;
+  bool insecure = false;
   int domain = 17, respawn = 0;
   double rate = 0, mission_time = 0, discovery_timeout = 30;
   p.Positional("SCENARIO", "scenario file (JSON)", &scenario);
@@ -157,6 +160,12 @@ int Launch(const std::vector<std::string>& args) {
            "level of the processes' logs in DIR/logs (trace, debug, info, warn, error)",
            &log_level);
   p.Choices("log-level", {"trace", "debug", "info", "warn", "error", "off"});
+  p.Option("secure",
+           "security directory to use (vigil security init); default: a fresh PKI for this run in "
+           "OUT/security",
+           &secure_dir);
+  p.Switch("insecure", "run without DDS Security (anyone on the domain can read and forge)",
+           &insecure);
   p.Parse(args);
   if (domain < 0 || domain > 232) throw cli::UsageError("--domain: expected 0..232");
   if (respawn < 0) throw cli::UsageError("--respawn: expected a count >= 0");
@@ -178,17 +187,21 @@ int Launch(const std::vector<std::string>& args) {
   const std::string vrec = out_dir + "/run.vrec";
   std::filesystem::remove(vrec);
   const std::string run_id = NewRunId();
+  if (!external.empty()) {
+    const auto plan = sim::PlanProcesses(spec);
+    if (std::none_of(plan.begin(), plan.end(), [&](const auto& q) { return q.name == external; }))
+      throw cli::UsageError("--external: this run has no participant named '" + external + "'");
+  }
+  const LaunchSecurity security = PrepareSecurity(spec, secure_dir, insecure, out_dir, external);
   // A pause shorter than the step timeout is survived: nobody may drop a silent process sooner.
   const std::string lease = PrintNumber(spec.runtime.step_timeout + 2);
 
   std::vector<Child> children;
-  bool external_found = external.empty();
   std::set<std::string> late;  // absent until a "start" fault
   for (const auto& f : spec.runtime.faults)
     if (f.kind == sim::FaultKind::kStart) late.insert(f.participant);
   for (const auto& proc : sim::PlanProcesses(spec)) {
     if (proc.name == external) {
-      external_found = true;
       continue;
     }
     Child c;
@@ -207,6 +220,7 @@ int Launch(const std::vector<std::string>& args) {
               lease,
               "--log-level",
               log_level};
+    if (security.enabled) c.argv.insert(c.argv.end(), {"--security", security.dir});
     std::string ids;
     for (auto id : proc.ids) ids += (ids.empty() ? "" : ",") + std::to_string(id);
     switch (proc.role) {
@@ -236,8 +250,6 @@ int Launch(const std::vector<std::string>& args) {
     children.push_back(std::move(c));
   }
 
-  if (!external_found)
-    throw cli::UsageError("--external: this run has no participant named '" + external + "'");
   // Ctrl-C (or SIGTERM) is forwarded to the set, which ends its run cleanly; the launcher keeps
   // reaping its children whatever else arrives.
   const ScopedInterrupt interrupt(ScopedInterrupt::Second::kIgnored);
@@ -250,9 +262,12 @@ int Launch(const std::vector<std::string>& args) {
   // learn whom the world dropped) and tells the world of deaths on vigil/Control.
   std::unique_ptr<ddsbus::DdsTransport> bus;
   try {
-    bus = std::make_unique<ddsbus::DdsTransport>(domain, "launcher", profile);
+    bus = std::make_unique<ddsbus::DdsTransport>(domain, ddsbus::kLauncher, profile, 0.0, -1,
+                                                 security.PropertiesOf(ddsbus::kLauncher));
     bus->CreateEndpoints({}, {sim::Topic::kClock});
     bus->CreateControl(true, false);
+  } catch (const cli::UsageError&) {
+    throw;
   } catch (const std::exception& e) {
     throw cli::UsageError(std::string("cannot join DDS domain ") + std::to_string(domain) + ": " +
                           e.what());
@@ -262,6 +277,10 @@ int Launch(const std::vector<std::string>& args) {
   for (auto& c : children) {
     if (late.count(c.name)) continue;
     Spawn(c);
+    // A secure set's participants start a quarter second apart: every pair does a handshake,
+    // and with all starting at once Fast DDS 2.9.1 left pairs unauthenticated more often
+    // (docs/security.md).
+    if (security.enabled) std::this_thread::sleep_for(std::chrono::milliseconds(250));
     procs.push_back(
         {{"name", c.name}, {"pid", c.pid}, {"command", CommandLine(c.argv)}, {"log", c.log}});
   }
@@ -270,7 +289,10 @@ int Launch(const std::vector<std::string>& args) {
             << out_dir << "/logs)";
   if (!spec.runtime.faults.empty())
     std::cerr << ", " << spec.runtime.faults.size() << " scheduled faults";
-  std::cerr << "\n";
+  std::cerr << "\nvigil launch: security: " << security.Describe() << "\n";
+  if (!security.external_bundle.empty())
+    std::cerr << "vigil launch: " << external << "'s identity and permissions: "
+              << security.external_bundle << " (pass it to your participant)\n";
   if (!external.empty())
     std::cerr << "vigil launch: waiting for the external participant " << external << " on domain "
               << domain << "\n";
@@ -478,6 +500,7 @@ int Launch(const std::vector<std::string>& args) {
     std::cerr << "vigil launch: no recording was written (the logger did not start)\n";
     code = code ? code : 1;
   }
+  std::cout << "security: " << security.Describe() << "\n";
   if (!losses.empty()) std::cout << "processes lost and tolerated: " << losses.size() << "\n";
   for (const auto& l : losses) std::cout << "  " << l << "\n";
   if (!shm_left.empty())
@@ -488,6 +511,9 @@ int Launch(const std::vector<std::string>& args) {
   summary["processes_lost"] = losses;
   summary["faults"] = spec.runtime.faults.size();
   summary["shm_left"] = shm_left;
+  summary["security"] = {{"enabled", security.enabled},
+                         {"dir", security.dir},
+                         {"created_for_this_run", security.created}};
   std::vector<std::pair<std::string, std::string>> cmds;
   for (const auto& c : children) cmds.emplace_back(c.name, CommandLine(c.argv));
   if (header.scenario_sha256().empty()) header.set_variant(sim::VariantName(spec.runtime.variant));
