@@ -7,10 +7,13 @@ namespace vigil::security::ossl {
 
 std::string Errors() {
   std::string out;
-  while (const unsigned long e = ERR_get_error()) {
+  const char* data = nullptr;
+  int flags = 0;
+  while (const unsigned long e = ERR_get_error_all(nullptr, nullptr, nullptr, &data, &flags)) {
     char buf[256];
     ERR_error_string_n(e, buf, sizeof buf);
     out += (out.empty() ? "" : "; ") + std::string(buf);
+    if (data != nullptr && (flags & ERR_TXT_STRING) && *data) out += " (" + std::string(data) + ")";
   }
   return out.empty() ? "no detail" : out;
 }

@@ -3,9 +3,11 @@
 #include <openssl/bn.h>
 #include <openssl/ec.h>
 #include <openssl/pem.h>
+#include <openssl/rand.h>
 #include <openssl/x509v3.h>
 
 #include <cctype>
+#include <cstdio>
 #include <vector>
 
 #include "services/security/openssl_util.h"
@@ -131,8 +133,16 @@ std::string RoleOf(const std::string& participant) {
 }
 
 Credential MakeCa(const Validity& validity, const std::string& common_name) {
+  std::string name = common_name;
+  if (name.empty()) {
+    unsigned char tag[4];
+    Require(RAND_bytes(tag, sizeof tag) == 1, "cannot draw the CA's name tag");
+    char hex[9];
+    std::snprintf(hex, sizeof hex, "%02x%02x%02x%02x", tag[0], tag[1], tag[2], tag[3]);
+    name = "vigil CA " + FormatUtc(std::time(nullptr)) + " " + hex;
+  }
   auto key = NewKey();
-  auto cert = NewCert({{"O", "vigil"}, {"CN", common_name}}, key.get(), validity);
+  auto cert = NewCert({{"O", "vigil"}, {"CN", name}}, key.get(), validity);
   SignBy(cert.get(), cert.get(), key.get(), "critical,CA:TRUE",
          "critical,keyCertSign,cRLSign,digitalSignature");
   return {ossl::CertPem(cert.get()), ossl::KeyPem(key.get())};

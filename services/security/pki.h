@@ -48,8 +48,10 @@ void CheckParticipantName(const std::string& name);
 std::string RoleOf(const std::string& participant);
 
 /// A new self-signed CA (O=vigil, CN=`common_name`): basicConstraints CA:TRUE, key usage
-/// keyCertSign + cRLSign + digitalSignature (S/MIME signing of the documents needs the last).
-Credential MakeCa(const Validity& validity, const std::string& common_name = "vigil CA");
+/// keyCertSign + cRLSign + digitalSignature (S/MIME signing of the documents needs the last). An
+/// empty name becomes "vigil CA <UTC time> <8 hex digits>", so that two CAs (an old and a new one,
+/// or two sets) are told apart in messages and in Fast DDS's "PermissionsCA differs" check.
+Credential MakeCa(const Validity& validity, const std::string& common_name = "");
 
 /// A new identity certificate for `participant` signed by `ca`: CA:FALSE, key usage
 /// digitalSignature + keyAgreement, a fresh P-256 key.
