@@ -58,8 +58,19 @@ std::optional<std::string> Element(const std::string& xml, const std::string& ta
 struct Grant {
   std::string subject;
   std::time_t not_before = 0, not_after = 0;
+  /// The same times as Fast DDS 2.9.1 reads them: std::get_time then std::mktime, i.e. as the
+  /// local time of this process (standard time), whatever the zone they were written in.
+  std::time_t local_not_before = 0, local_not_after = 0;
   bool times_ok = false;
 };
+
+/// `text` (UTC as written) read as local standard time, as Fast DDS's PermissionsParser does.
+std::time_t AsLocalTime(const std::string& text) {
+  std::tm tm{};
+  strptime(text.c_str(), "%Y-%m-%dT%H:%M:%S", &tm);
+  tm.tm_isdst = 0;
+  return std::mktime(&tm);
+}
 
 std::vector<Grant> GrantsOf(const std::string& xml) {
   std::vector<Grant> grants;
@@ -71,6 +82,10 @@ std::vector<Grant> GrantsOf(const std::string& xml) {
     const auto nb = Element(g, "not_before"), na = Element(g, "not_after");
     grant.times_ok =
         nb && na && ParseUtc(*nb, &grant.not_before) && ParseUtc(*na, &grant.not_after);
+    if (grant.times_ok) {
+      grant.local_not_before = AsLocalTime(*nb);
+      grant.local_not_after = AsLocalTime(*na);
+    }
     grants.push_back(grant);
   }
   return grants;
@@ -159,6 +174,12 @@ std::optional<Problem> CheckParticipant(const ParticipantFiles& f, const std::st
                    "2026-01-31T12:00:00"};
   if (auto t = TimeProblem(mine->not_before, mine->not_after, now); !t.empty())
     return Problem{f.permissions, "permissions " + t};
+  if (auto t = TimeProblem(mine->local_not_before, mine->local_not_after, now); !t.empty()) {
+    return Problem{f.permissions,
+                   "permissions " + t +
+                       " as Fast DDS will read them: it takes their UTC times for local time, "
+                       "and this process's time zone (TZ) is not UTC: expected TZ=UTC"};
+  }
   return std::nullopt;
 }
 

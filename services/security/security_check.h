@@ -25,8 +25,10 @@ struct Problem {
 /// valid at `now`; the identity certificate parses, is valid at `now`, was issued by the identity
 /// CA and has CN = `participant`; the private key parses and belongs to the certificate; the
 /// governance and the permissions are S/MIME documents signed by the permissions CA; the
-/// permissions name the certificate's subject and their validity includes `now`. The first problem
-/// found, or nullopt when the participant can start.
+/// permissions name the certificate's subject and their validity includes `now`, both as written
+/// (UTC) and as Fast DDS 2.9.1 reads it (as local time: in a process whose time zone is west of
+/// UTC, fresh permissions are not yet valid). The first problem found, or nullopt when the
+/// participant can start.
 std::optional<Problem> CheckParticipant(const ParticipantFiles& files,
                                         const std::string& participant,
                                         std::time_t now = std::time(nullptr));

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <optional>
+
 #include "tests/security/security_fixture.h"
 
 namespace vigil::security {
@@ -196,6 +199,40 @@ TEST(SecurityCheck, DocumentsAreCheckedAgainstThePermissionsCa) {
   ASSERT_TRUE(problem);
   EXPECT_EQ(problem->file, f.governance) << problem->Message();
   EXPECT_NE(problem->reason.find(f.permissions_ca), std::string::npos) << problem->Message();
+}
+
+/// Sets TZ for the life of the object (Fast DDS reads permission times as local time).
+class ScopedTz {
+ public:
+  explicit ScopedTz(const char* tz) {
+    if (const char* old = std::getenv("TZ")) old_ = old;
+    setenv("TZ", tz, 1);
+    tzset();
+  }
+  ~ScopedTz() {
+    if (old_)
+      setenv("TZ", old_->c_str(), 1);
+    else
+      unsetenv("TZ");
+    tzset();
+  }
+
+ private:
+  std::optional<std::string> old_;
+};
+
+TEST(SecurityCheck, FreshPermissionsInAZoneWestOfUtcAreNotYetValidForFastDds) {
+  const Broken b;
+  {
+    const ScopedTz tz("EST5");  // UTC-5, no daylight saving
+    b.Expect(b.files().permissions, {"not yet valid", "as Fast DDS will read them", "TZ=UTC"});
+  }
+  {
+    const ScopedTz tz("UTC");
+    EXPECT_FALSE(CheckParticipant(b.files(), "agent/2"));
+  }
+  const ScopedTz tz("JST-9");  // east of UTC: valid now, the window just ends 9 hours early
+  EXPECT_FALSE(CheckParticipant(b.files(), "agent/2"));
 }
 
 }  // namespace
