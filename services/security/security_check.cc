@@ -91,10 +91,43 @@ std::vector<Grant> GrantsOf(const std::string& xml) {
   return grants;
 }
 
+/// The domain ids a document's <id> and <id_range> elements cover, as inclusive ranges.
+std::vector<std::pair<long, long>> DomainsIn(const std::string& xml) {
+  std::vector<std::pair<long, long>> out;
+  auto number = [](const std::optional<std::string>& t, long fallback) {
+    return t && !t->empty() && t->find_first_not_of("0123456789 ") == std::string::npos
+               ? std::stol(*t)
+               : fallback;
+  };
+  for (auto at = xml.find("<id_range>"); at != std::string::npos;
+       at = xml.find("<id_range>", at + 1)) {
+    const std::string r = xml.substr(at, xml.find("</id_range>", at) - at);
+    out.emplace_back(number(Element(r, "min"), 0), number(Element(r, "max"), 232));
+  }
+  for (auto at = xml.find("<id>"); at != std::string::npos; at = xml.find("<id>", at + 1)) {
+    const long id = number(Element(xml, "id", at), -1);
+    if (id >= 0) out.emplace_back(id, id);
+  }
+  return out;
+}
+
+bool Covers(const std::vector<std::pair<long, long>>& ranges, int domain) {
+  for (const auto& [lo, hi] : ranges)
+    if (lo <= domain && domain <= hi) return true;
+  return false;
+}
+
+std::string Describe(const std::vector<std::pair<long, long>>& ranges) {
+  std::string out;
+  for (const auto& [lo, hi] : ranges)
+    out += (out.empty() ? "" : ", ") + std::to_string(lo) + "-" + std::to_string(hi);
+  return out.empty() ? "none" : out;
+}
+
 }  // namespace
 
 std::optional<Problem> CheckParticipant(const ParticipantFiles& f, const std::string& participant,
-                                        std::time_t now) {
+                                        std::time_t now, std::optional<int> domain) {
   const std::vector<std::pair<const char*, const std::string*>> all = {
       {"identity CA certificate", &f.identity_ca},
       {"identity certificate", &f.cert},
@@ -150,13 +183,24 @@ std::optional<Problem> CheckParticipant(const ParticipantFiles& f, const std::st
   }
 
   std::string why;
-  if (!VerifySmime(gov_text, pca_text, &why))
+  const auto gov_xml = VerifySmime(gov_text, pca_text, &why);
+  if (!gov_xml)
     return Problem{f.governance,
                    "governance " + why + " (expected signed by " + f.permissions_ca + ")"};
   const auto perm_xml = VerifySmime(perm_text, pca_text, &why);
   if (!perm_xml)
     return Problem{f.permissions,
                    "permissions " + why + " (expected signed by " + f.permissions_ca + ")"};
+  if (domain) {
+    for (const auto& [path, xml] :
+         {std::pair{&f.governance, &*gov_xml}, {&f.permissions, &*perm_xml}}) {
+      const auto covered = DomainsIn(*xml);
+      if (!Covers(covered, *domain))
+        return Problem{*path, "covers domains " + Describe(covered) + ": expected domain " +
+                                  std::to_string(*domain) +
+                                  " (Fast DDS would refuse every reader and writer)"};
+    }
+  }
   const auto grants = GrantsOf(*perm_xml);
   const Grant* mine = nullptr;
   for (const auto& g : grants)

@@ -28,9 +28,12 @@ struct Problem {
 /// permissions name the certificate's subject and their validity includes `now`, both as written
 /// (UTC) and as Fast DDS 2.9.1 reads it (as local time: in a process whose time zone is west of
 /// UTC, fresh permissions are not yet valid). The first problem found, or nullopt when the
-/// participant can start.
+/// participant can start. With `domain`, also that the governance and the permissions cover that
+/// DDS domain id (outside them Fast DDS creates the participant but refuses every reader and
+/// writer: "Not found topic access rule for topic ...").
 std::optional<Problem> CheckParticipant(const ParticipantFiles& files,
                                         const std::string& participant,
-                                        std::time_t now = std::time(nullptr));
+                                        std::time_t now = std::time(nullptr),
+                                        std::optional<int> domain = std::nullopt);
 
 }  // namespace vigil::security

@@ -201,6 +201,33 @@ TEST(SecurityCheck, DocumentsAreCheckedAgainstThePermissionsCa) {
   EXPECT_NE(problem->reason.find(f.permissions_ca), std::string::npos) << problem->Message();
 }
 
+TEST(SecurityCheck, DomainOutsideTheDocuments) {
+  test::ScratchDir scratch("security-domains");
+  SecurityDirOptions o;
+  o.dir = scratch.File("set");
+  o.grants = {test::GrantOf("world")};
+  o.domains = {10, 20};
+  const auto f = FilesFor(CreateSecurityDir(o).dir, "world");
+  const std::time_t now = std::time(nullptr);
+  EXPECT_FALSE(CheckParticipant(f, "world", now));
+  EXPECT_FALSE(CheckParticipant(f, "world", now, 10));
+  EXPECT_FALSE(CheckParticipant(f, "world", now, 20));
+  const auto problem = CheckParticipant(f, "world", now, 21);
+  ASSERT_TRUE(problem);
+  EXPECT_EQ(problem->file, f.governance);
+  EXPECT_NE(problem->reason.find("covers domains 10-20: expected domain 21"), std::string::npos)
+      << problem->Message();
+  // Governance over all domains, permissions over 10-20: the permissions are named.
+  test::WriteTextFile(scratch.File("gov.p7s"),
+                      SignSmime(GovernanceXml({}), {test::ReadTextFile(f.identity_ca),
+                                                    test::ReadTextFile(o.dir + "/ca/ca_key.pem")}));
+  ParticipantFiles g = f;
+  g.governance = scratch.File("gov.p7s");
+  const auto perm = CheckParticipant(g, "world", now, 21);
+  ASSERT_TRUE(perm);
+  EXPECT_EQ(perm->file, f.permissions) << perm->Message();
+}
+
 /// Sets TZ for the life of the object (Fast DDS reads permission times as local time).
 class ScopedTz {
  public:

@@ -57,6 +57,8 @@ TEST(SecurityCli, CheckNamesTheFileAndExitsTwo) {
   EXPECT_NE(r.out.find(dir + "/participants/world/key.pem: missing or unreadable"),
             std::string::npos)
       << r.out;
+  EXPECT_EQ(test::RunVigil({"security", "check", dir, "agent/1", "--domain", "232"}).out, "ok\n");
+  EXPECT_EQ(test::RunVigil({"security", "check", dir, "agent/1", "--domain", "233"}).exit_code, 2);
   const auto wrong = test::RunVigil({"security", "check", dir, "agent/7"});
   EXPECT_EQ(wrong.exit_code, 2);
   EXPECT_EQ(test::RunVigil({"security", "check", dir}).exit_code, 2);

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -127,9 +128,13 @@ sec::ParticipantFiles FilesOf(const std::string& dir, const std::string& name) {
   return sec::FilesFor(dir, name);
 }
 
-int Check(const std::string& dir, const std::string& name) {
+int Check(const std::string& dir, const std::string& name, std::optional<int> domain) {
   if (name.empty()) throw cli::UsageError("check needs DIR and NAME (e.g. agent/2)");
-  if (const auto problem = sec::CheckParticipant(FilesOf(dir, name), name)) {
+  if (domain && (*domain < 0 || *domain > 232))
+    throw cli::UsageError("--domain: expected a DDS domain id 0-232, got " +
+                          std::to_string(*domain));
+  if (const auto problem =
+          sec::CheckParticipant(FilesOf(dir, name), name, std::time(nullptr), domain)) {
     std::cout << name << ": " << problem->Message() << "\n";
     return 2;
   }
@@ -149,7 +154,12 @@ sec::DomainRange DomainsOfDir(const std::string& dir) {
                ? std::string()
                : x.substr(a + tag.size() + 2, b - a - tag.size() - 2);
   };
-  return Domains(value("min") + "-" + value("max"));
+  const std::string min = value("min"), max = value("max");
+  if (min.empty() || max.empty())
+    throw cli::UsageError(dir +
+                          "/governance.xml: expected <min> and <max> (the domain range); or "
+                          "give --domains A-B");
+  return Domains(min + "-" + max);
 }
 
 int Issue(const std::string& dir, const std::string& name, const std::string& scenario, int days,
@@ -183,6 +193,8 @@ int Security(const std::vector<std::string>& all_args) {
   p.Option("scenario", "init, issue: the scenario whose plan is the set", &scenario);
   p.Option("valid-days", "init, issue: validity of the certificates and permissions", &days);
   p.Option("domains", "init, issue: DDS domain ids the documents cover, A-B", &domains);
+  int domain = 0;
+  p.Option("domain", "check: also that the documents cover this DDS domain id", &domain);
   p.Switch("force", "init: replace DIR even when it is not empty", &force);
   // Listed for --help only: TakeExternals has removed every occurrence before Parse.
   std::string external_help;
@@ -197,7 +209,8 @@ int Security(const std::vector<std::string>& all_args) {
       return Init(dir, scenario, external, days, domains, force);
     }
     if (!external.empty()) throw cli::UsageError("--external: init only");
-    if (action == "check") return Check(dir, name);
+    if (action == "check")
+      return Check(dir, name, p.Given("domain") ? std::optional<int>(domain) : std::nullopt);
     if (action == "issue") return Issue(dir, name, scenario, days, domains, p.Given("domains"));
   } catch (const sec::PkiError& e) {
     std::cerr << "vigil security: error: " << e.what() << "\n";
