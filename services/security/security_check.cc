@@ -58,8 +58,19 @@ std::optional<std::string> Element(const std::string& xml, const std::string& ta
 struct Grant {
   std::string subject;
   std::time_t not_before = 0, not_after = 0;
+  /// The same times as Fast DDS 2.9.1 reads them: std::get_time then std::mktime, i.e. as the
+  /// local time of this process (standard time), whatever the zone they were written in.
+  std::time_t local_not_before = 0, local_not_after = 0;
   bool times_ok = false;
 };
+
+/// `text` (UTC as written) read as local standard time, as Fast DDS's PermissionsParser does.
+std::time_t AsLocalTime(const std::string& text) {
+  std::tm tm{};
+  strptime(text.c_str(), "%Y-%m-%dT%H:%M:%S", &tm);
+  tm.tm_isdst = 0;
+  return std::mktime(&tm);
+}
 
 std::vector<Grant> GrantsOf(const std::string& xml) {
   std::vector<Grant> grants;
@@ -71,15 +82,52 @@ std::vector<Grant> GrantsOf(const std::string& xml) {
     const auto nb = Element(g, "not_before"), na = Element(g, "not_after");
     grant.times_ok =
         nb && na && ParseUtc(*nb, &grant.not_before) && ParseUtc(*na, &grant.not_after);
+    if (grant.times_ok) {
+      grant.local_not_before = AsLocalTime(*nb);
+      grant.local_not_after = AsLocalTime(*na);
+    }
     grants.push_back(grant);
   }
   return grants;
 }
 
+/// The domain ids a document's <id> and <id_range> elements cover, as inclusive ranges.
+std::vector<std::pair<long, long>> DomainsIn(const std::string& xml) {
+  std::vector<std::pair<long, long>> out;
+  auto number = [](const std::optional<std::string>& t, long fallback) {
+    return t && !t->empty() && t->find_first_not_of("0123456789 ") == std::string::npos
+               ? std::stol(*t)
+               : fallback;
+  };
+  for (auto at = xml.find("<id_range>"); at != std::string::npos;
+       at = xml.find("<id_range>", at + 1)) {
+    const std::string r = xml.substr(at, xml.find("</id_range>", at) - at);
+    out.emplace_back(number(Element(r, "min"), 0), number(Element(r, "max"), 232));
+  }
+  for (auto at = xml.find("<id>"); at != std::string::npos; at = xml.find("<id>", at + 1)) {
+    const long id = number(Element(xml, "id", at), -1);
+    if (id >= 0) out.emplace_back(id, id);
+  }
+  return out;
+}
+
+bool Covers(const std::vector<std::pair<long, long>>& ranges, int domain) {
+  for (const auto& [lo, hi] : ranges)
+    if (lo <= domain && domain <= hi) return true;
+  return false;
+}
+
+std::string Describe(const std::vector<std::pair<long, long>>& ranges) {
+  std::string out;
+  for (const auto& [lo, hi] : ranges)
+    out += (out.empty() ? "" : ", ") + std::to_string(lo) + "-" + std::to_string(hi);
+  return out.empty() ? "none" : out;
+}
+
 }  // namespace
 
 std::optional<Problem> CheckParticipant(const ParticipantFiles& f, const std::string& participant,
-                                        std::time_t now) {
+                                        std::time_t now, std::optional<int> domain) {
   const std::vector<std::pair<const char*, const std::string*>> all = {
       {"identity CA certificate", &f.identity_ca},
       {"identity certificate", &f.cert},
@@ -135,13 +183,24 @@ std::optional<Problem> CheckParticipant(const ParticipantFiles& f, const std::st
   }
 
   std::string why;
-  if (!VerifySmime(gov_text, pca_text, &why))
+  const auto gov_xml = VerifySmime(gov_text, pca_text, &why);
+  if (!gov_xml)
     return Problem{f.governance,
                    "governance " + why + " (expected signed by " + f.permissions_ca + ")"};
   const auto perm_xml = VerifySmime(perm_text, pca_text, &why);
   if (!perm_xml)
     return Problem{f.permissions,
                    "permissions " + why + " (expected signed by " + f.permissions_ca + ")"};
+  if (domain) {
+    for (const auto& [path, xml] :
+         {std::pair{&f.governance, &*gov_xml}, {&f.permissions, &*perm_xml}}) {
+      const auto covered = DomainsIn(*xml);
+      if (!Covers(covered, *domain))
+        return Problem{*path, "covers domains " + Describe(covered) + ": expected domain " +
+                                  std::to_string(*domain) +
+                                  " (Fast DDS would refuse every reader and writer)"};
+    }
+  }
   const auto grants = GrantsOf(*perm_xml);
   const Grant* mine = nullptr;
   for (const auto& g : grants)
@@ -159,6 +218,12 @@ std::optional<Problem> CheckParticipant(const ParticipantFiles& f, const std::st
                    "2026-01-31T12:00:00"};
   if (auto t = TimeProblem(mine->not_before, mine->not_after, now); !t.empty())
     return Problem{f.permissions, "permissions " + t};
+  if (auto t = TimeProblem(mine->local_not_before, mine->local_not_after, now); !t.empty()) {
+    return Problem{f.permissions,
+                   "permissions " + t +
+                       " as Fast DDS will read them: it takes their UTC times for local time, "
+                       "and this process's time zone (TZ) is not UTC: expected TZ=UTC"};
+  }
   return std::nullopt;
 }
 
