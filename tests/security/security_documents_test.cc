@@ -37,13 +37,15 @@ std::string Strip(std::string s) {
   return s;
 }
 
+// Endpoint discovery is not protected on its own (Fast DDS 2.9.1 left pairs unmatched with it):
+// RTPS protection encrypts every message but the participant announcements and handshakes.
 TEST(SecurityDocuments, GovernanceProtectsEverythingAndAdmitsOnlyAuthenticatedParticipants) {
   const std::string g = GovernanceXml({0, 232});
   for (const char* must :
        {"<min>0</min>", "<max>232</max>", "<allow_unauthenticated_participants>false<",
-        "<enable_join_access_control>true<", "<discovery_protection_kind>ENCRYPT<",
+        "<enable_join_access_control>true<", "<discovery_protection_kind>NONE<",
         "<liveliness_protection_kind>ENCRYPT<", "<rtps_protection_kind>ENCRYPT<",
-        "<topic_expression>*</topic_expression>", "<enable_discovery_protection>true<",
+        "<topic_expression>*</topic_expression>", "<enable_discovery_protection>false<",
         "<enable_liveliness_protection>true<", "<enable_read_access_control>true<",
         "<enable_write_access_control>true<", "<metadata_protection_kind>ENCRYPT<",
         "<data_protection_kind>ENCRYPT<"})
