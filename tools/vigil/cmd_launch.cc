@@ -95,6 +95,8 @@ void Spawn(Child& c, bool append_log = false) {
     const int fd =
         ::open(c.log.c_str(), O_WRONLY | O_CREAT | (append_log ? O_APPEND : O_TRUNC), 0644);
     if (fd >= 0) dup2(fd, 1), dup2(fd, 2);
+    // Fast DDS reads the permissions' validity (UTC) as local time: the processes run in UTC.
+    setenv("TZ", "UTC", 1);
     std::vector<char*> argv;
     for (auto& a : c.argv) argv.push_back(a.data());
     argv.push_back(nullptr);
