@@ -297,7 +297,7 @@ class WorldMembers {
 
 }  // namespace
 
-int RunWorld(const ProcessOptions& o) {
+int RunWorld(const ProcessOptions& o, std::unique_ptr<DdsTransport>* holder) {
   const std::string self = "world";
   sim::MissionSpec spec;
   std::string json;
@@ -318,7 +318,7 @@ int RunWorld(const ProcessOptions& o) {
   const auto& plan = sched.plan();
   std::vector<std::string> participants;
   for (const auto& p : plan) participants.push_back(p.name);
-  std::unique_ptr<DdsTransport> tr;
+  auto& tr = *holder;  // the caller leaves the domain (DdsTransport::Leave)
   if (const int rc = OpenTransport(o, self, &tr)) return rc;
   sim::ProcessHost host(self, true, sim::MakeComponents(plan.front(), spec, nullptr));
   const auto ep = EndpointsOf(plan.front(), spec);
@@ -497,9 +497,10 @@ int RunWorld(const ProcessOptions& o) {
   return Fail(std::string(sim::EndReasonText(*end)) + ": " + failure, 1);
 }
 
-int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const ProcessOptions& o) {
+int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const ProcessOptions& o,
+              std::unique_ptr<DdsTransport>* holder) {
   const std::string self = sim::ParticipantName(role, ids);
-  std::unique_ptr<DdsTransport> tr;
+  auto& tr = *holder;  // the caller leaves the domain (DdsTransport::Leave)
   if (const int rc = OpenTransport(o, self, &tr)) return rc;
   tr->SubscribeConfig();
   // Our run's configuration: the one vigil launch named, or else the oldest one on the domain.

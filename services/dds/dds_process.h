@@ -21,9 +21,11 @@
 /// ScopedInterrupt's flag, which the caller keeps alive: ProcessMain does).
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "services/dds/dds_transport.h"
 #include "sim/process_plan.h"
 
 namespace vigil::ddsbus {
@@ -51,8 +53,11 @@ struct ProcessOptions {
   bool resume = false;  ///< append to `out` (a respawned logger) instead of creating it
 };
 
-int RunWorld(const ProcessOptions& opts);
+/// `transport` receives the process's participant, which the caller deletes once the run is over
+/// (with DdsTransport::Leave: leaving can hang in a secure set).
+int RunWorld(const ProcessOptions& opts, std::unique_ptr<DdsTransport>* transport);
 /// `ids`: stationary ids (sensor) or the mobile id (agent); empty for planner and logger.
-int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const ProcessOptions& opts);
+int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const ProcessOptions& opts,
+              std::unique_ptr<DdsTransport>* transport);
 
 }  // namespace vigil::ddsbus

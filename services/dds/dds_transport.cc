@@ -4,6 +4,8 @@
 #include "services/dds/endpoints.h"
 
 #include <array>
+#include <cstdio>
+#include <cstdlib>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -560,6 +562,21 @@ bool DdsTransport::Wait(const std::function<bool(Received&)>& ready, double seco
     if ((stop != nullptr && *stop) || std::chrono::steady_clock::now() >= deadline) return false;
     impl_->cv.wait_for(lock, std::chrono::milliseconds(20));
   }
+}
+
+bool DdsTransport::Leave(std::unique_ptr<DdsTransport> transport, double seconds) {
+  if (!transport) return true;
+  auto done = std::make_shared<std::atomic<bool>>(false);
+  std::thread([t = std::move(transport), done]() mutable {
+    t.reset();
+    done->store(true);
+  }).detach();
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (!done->load() && std::chrono::steady_clock::now() < until)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  if (!done->load())
+    spdlog::warn("leaving the DDS domain took more than {} s (a Fast DDS teardown hang)", seconds);
+  return done->load();
 }
 
 void DdsTransport::With(const std::function<void(Received&)>& f) {

@@ -98,6 +98,12 @@ class DdsTransport {
   /// (returns false). `ready` runs under the lock and may modify the store (take samples).
   bool Wait(const std::function<bool(Received&)>& ready, double seconds,
             const std::atomic<bool>* stop = nullptr);
+  /// Leaves the domain: deletes the participant in a thread of its own and waits at most
+  /// `seconds`. False when that did not finish: Fast DDS 2.9.1 can deadlock there in a secure set
+  /// (SecurityManager::remove_participant against remove_writer; seen as a world that never exited
+  /// after a completed run). The deletion then goes on (or hangs) in the background, and the caller
+  /// must end the process with std::_Exit once its work is written (a normal exit would wait).
+  static bool Leave(std::unique_ptr<DdsTransport> transport, double seconds);
   /// Runs `f` under the lock.
   void With(const std::function<void(Received&)>& f);
 

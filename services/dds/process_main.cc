@@ -1,5 +1,6 @@
 #include "services/dds/process_main.h"
 
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <sstream>
@@ -135,12 +136,19 @@ int ProcessMain(int argc, char** argv, sim::Role role) {
   // Every loop polls the flag; a second signal must not kill the process before it left the
   // domain (a killed participant's ports keep newcomers from being discovered, docs/runtime.md).
   ScopedInterrupt interrupt(ScopedInterrupt::Second::kIgnored);
+  std::unique_ptr<DdsTransport> transport;
+  int rc = 1;
   try {
-    return role == sim::Role::kWorld ? RunWorld(o) : RunMember(role, ids, o);
+    rc = role == sim::Role::kWorld ? RunWorld(o, &transport) : RunMember(role, ids, o, &transport);
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
-    return 1;
+    rc = 1;
   }
+  if (!DdsTransport::Leave(std::move(transport), 5.0)) {
+    std::fflush(nullptr);
+    std::_Exit(rc);  // the run's work is written; only Fast DDS's teardown is stuck
+  }
+  return rc;
 }
 
 }  // namespace vigil::ddsbus

@@ -15,28 +15,42 @@
 namespace vigil {
 namespace {
 
-TEST(ExternalAgent, JoinsACentralSetAsAgent2AndVisitsWhereThePlannerSendsIt) {
+// Plain (--insecure), and secure with the agent's own certificate from `vigil security init
+// --external agent/2` (docs/protocol.md, "Secure sets").
+class ExternalAgent : public ::testing::TestWithParam<bool> {};
+
+TEST_P(ExternalAgent, JoinsACentralSetAsAgent2AndVisitsWhereThePlannerSendsIt) {
+  const bool secure = GetParam();
   test::ScratchDir dir("dds-external");
   const std::string profile = test::SourcePath("deploy/profiles/vigil.xml");
-  const auto bg = test::RunShell("{ " + std::string(VIGIL_CLI) + " launch " +
-                                 test::SourcePath("sim/scenarios/visitation-team.json") +
-                                 " --variant central --domain 127 --mission-time 30 "
-                                 "--discovery-timeout 90 --insecure --external agent/2 --out " +
-                                 dir.path() + " --profile " + profile + " > " +
-                                 dir.File("launch.out") + " 2> " + dir.File("launch.err") +
-                                 "; echo $? > " + dir.File("launch.rc") + "; } & echo $!");
+  const std::string scenario = test::SourcePath("sim/scenarios/visitation-team.json");
+  const std::string domain = secure ? "147" : "127";
+  std::string security = " --insecure", agent_security;
+  if (secure) {
+    const auto init = test::RunVigil(
+        {"security", "init", dir.File("sec"), "--scenario", scenario, "--external", "agent/2"});
+    ASSERT_EQ(init.exit_code, 0) << init.err;
+    security = " --secure " + dir.File("sec");
+    agent_security = " --security " + dir.File("sec/external/agent_2");
+  }
+  const auto bg = test::RunShell(
+      "{ " + std::string(VIGIL_CLI) + " launch " + scenario + " --variant central --domain " +
+      domain + " --mission-time 30 --discovery-timeout 90" + security +
+      " --external agent/2 --out " + dir.File("run") + " --profile " + profile + " > " +
+      dir.File("launch.out") + " 2> " + dir.File("launch.err") + "; echo $? > " +
+      dir.File("launch.rc") + "; } & echo $!");
   const int launcher = std::stoi(bg.out);
-  const auto agent = test::RunShell(
-      std::string(VIGIL_BINARY_DIR) +
-      "/tools/external_agent_example/vigil_external_agent --id 2 --domain 127 --profile " +
-      profile);
+  const auto agent =
+      test::RunShell(std::string(VIGIL_BINARY_DIR) +
+                     "/tools/external_agent_example/vigil_external_agent --id 2 --domain " +
+                     domain + " --profile " + profile + agent_security);
   EXPECT_EQ(agent.exit_code, 0) << agent.err;
   for (int i = 0; i < 300 && kill(launcher, 0) == 0; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   ASSERT_NE(kill(launcher, 0), 0) << "vigil launch did not finish";
   EXPECT_EQ(test::ReadTextFile(dir.File("launch.rc")), "0\n")
       << test::ReadTextFile(dir.File("launch.err"));
-  const auto rec = io::ReadRecording(dir.File("run.vrec"));
+  const auto rec = io::ReadRecording(dir.File("run/run.vrec"));
   ASSERT_TRUE(rec.has_end);
   EXPECT_EQ(rec.end.reason(), "completed");
   std::set<std::int32_t> visited_by_2;
@@ -48,11 +62,14 @@ TEST(ExternalAgent, JoinsACentralSetAsAgent2AndVisitsWhereThePlannerSendsIt) {
   }
   EXPECT_GT(commands_to_2, 2u);
   EXPECT_GT(visited_by_2.size(), 1u);
-  const auto spec = runsum::SpecOfRecording(rec, dir.File("run.vrec"));
+  const auto spec = runsum::SpecOfRecording(rec, dir.File("run/run.vrec"));
   const auto m = runsum::MetricsOfRecording(rec, spec);
   EXPECT_TRUE(m.AllVisited());
   EXPECT_EQ(m.missed_deadlines, 0u);
 }
+
+INSTANTIATE_TEST_SUITE_P(Sets, ExternalAgent, ::testing::Values(false, true),
+                         [](const auto& info) { return info.param ? "Secure" : "Plain"; });
 
 }  // namespace
 }  // namespace vigil

@@ -456,7 +456,7 @@ int Launch(const std::vector<std::string>& args) {
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  bus.reset();
+  const bool left = ddsbus::DdsTransport::Leave(std::move(bus), 5.0);
   const double wall = std::chrono::duration<double>(Clock::now() - start).count();
   const auto shm_left = shm::RemoveLeftovers(shm_before, 0.0);
 
@@ -521,6 +521,11 @@ int Launch(const std::vector<std::string>& args) {
   if (header.scenario_sha256().empty()) header.set_variant(sim::VariantName(spec.runtime.variant));
   runsum::WriteManifest(out_dir, scenario, header, cmds, summary);
   if (!json_path.empty()) out::WriteJson(json_path, summary);
+  if (!left) {  // the launcher's participant is stuck in Fast DDS's teardown: do not wait for it
+    std::cout.flush();
+    std::fflush(nullptr);
+    std::_Exit(code);
+  }
   return code;
 }
 
