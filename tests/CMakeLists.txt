@@ -4,17 +4,42 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# The core stays pure: fail the configure step if vigil_core links transport or serialisation.
-get_target_property(_core_libs vigil_core LINK_LIBRARIES)
-foreach(lib ${_core_libs})
-  if(lib MATCHES "fastrtps|fastcdr|fastdds|protobuf|spdlog|vigil_proto|vigil_idl|vigil_convert")
-    message(FATAL_ERROR "vigil_core must not link ${lib}: core/ is plain C++ with Eigen/NLopt")
+# The layering (docs/development.md): core/ is plain C++, sim/ knows core only, services/io never
+# knows services/convert. The link check runs at configure time, the include checks as ctests
+# (label common) through one script, tests/check_includes.cmake.
+foreach(lib_and_forbidden
+        "vigil_core|fastrtps|fastcdr|fastdds|protobuf|spdlog|vigil_proto|vigil_idl|vigil_io|vigil_convert|vigil_sim"
+        "vigil_sim|fastrtps|fastcdr|fastdds|protobuf|spdlog|vigil_proto|vigil_idl|vigil_io|vigil_convert")
+  string(REPLACE "|" ";" _parts "${lib_and_forbidden}")
+  list(POP_FRONT _parts _lib)
+  get_target_property(_libs ${_lib} LINK_LIBRARIES)
+  if(NOT _libs)
+    get_target_property(_libs ${_lib} INTERFACE_LINK_LIBRARIES)
   endif()
+  foreach(lib ${_libs})
+    foreach(bad ${_parts})
+      if(lib MATCHES "${bad}")
+        message(FATAL_ERROR "${_lib} must not link ${lib} (docs/development.md, layering)")
+      endif()
+    endforeach()
+  endforeach()
 endforeach()
-add_test(NAME core_has_no_transport_includes
-         COMMAND ${CMAKE_COMMAND} -DCORE_DIR=${VIGIL_SOURCE_ROOT}/core
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_core_purity.cmake)
-set_tests_properties(core_has_no_transport_includes PROPERTIES LABELS "common")
+function(vigil_include_check name dir forbidden what)
+  add_test(NAME ${name}
+           COMMAND ${CMAKE_COMMAND} -DDIR=${VIGIL_SOURCE_ROOT}/${dir} "-DFORBIDDEN=${forbidden}"
+                   "-DWHAT=${what}" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.cmake)
+  set_tests_properties(${name} PROPERTIES LABELS "common")
+endfunction()
+vigil_include_check(core_has_no_transport_includes core
+  "fastdds|fastrtps|fastcdr|google/protobuf|spdlog|nlohmann|fstream|iostream"
+  "core/ must stay pure (no DDS, Protobuf, logging or file I/O)")
+# sim/: no services, no DDS, no Protobuf (runtime or generated *.pb.h), no generated IDL types
+# (idl/dds/vigil.idl -> vigil.h, vigilPubSubTypes.h), no logging library.
+vigil_include_check(sim_has_no_services_includes sim
+  "services/|fastdds|fastrtps|fastcdr|google/protobuf|[a-z0-9_]+[.]pb[.]h|vigil[.]h|vigilPubSubTypes[.]h|spdlog"
+  "sim/ must not include services/, DDS, Protobuf or generated IDL code")
+vigil_include_check(io_does_not_include_convert services/io "services/convert/|services/dds/"
+  "services/io is below services/convert: it must not include it (nor services/dds)")
 
 # Helpers shared by the test executables (scenario paths, temp dirs, running `vigil`).
 file(GLOB VIGIL_TEST_SUPPORT_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/support/*.cc")

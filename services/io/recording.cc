@@ -17,9 +17,9 @@
 #include <google/protobuf/io/zero_copy_stream_impl_lite.h>
 
 #include "scenario.pb.h"
-#include "services/convert/recording_convert.h"
 #include "services/io/input_error.h"
 #include "services/io/json_message.h"
+#include "services/io/record_codec.h"
 #include "sim/envelope.h"
 
 namespace vigil::io {
@@ -226,7 +226,7 @@ void RecordingWriter::FlushBuffer() {
 }
 
 void RecordingWriter::Write(const sim::Envelope& e) {
-  Append(convert::ToRecord(e));
+  Append(ToRecord(e));
   ++records_;
 }
 

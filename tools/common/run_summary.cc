@@ -8,9 +8,9 @@
 #include <sstream>
 
 #include "scenario.pb.h"
-#include "services/convert/recording_convert.h"
 #include "services/convert/runtime_convert.h"
 #include "services/io/json_message.h"
+#include "services/io/record_codec.h"
 #include "tools/common/output.h"
 
 namespace vigil::runsum {
@@ -26,7 +26,7 @@ sim::RunMetrics MetricsOfRecording(const io::Recording& rec, const sim::MissionS
   sim::MetricsAccumulator acc(spec);
   sim::Envelope e;
   for (const auto& r : rec.records)
-    if (convert::FromRecord(r, &e)) acc.Add(e);
+    if (io::FromRecord(r, &e)) acc.Add(e);
   return acc.Result();
 }
 

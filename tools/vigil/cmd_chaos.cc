@@ -13,9 +13,9 @@
 #include <map>
 #include <regex>
 
-#include "services/convert/recording_convert.h"
 #include "services/convert/runtime_convert.h"
 #include "services/io/input_error.h"
+#include "services/io/record_codec.h"
 #include "services/io/recording.h"
 #include "sim/chaos_schedule.h"
 #include "sim/in_process_runner.h"
@@ -62,10 +62,10 @@ int RunTo(const std::vector<std::string>& argv, const std::string& out, const st
 // Records of `want` missing from `have` (wall stamps ignored), as a multiset difference.
 std::size_t Missing(const io::Recording& want, const io::Recording& have) {
   std::map<std::string, long> count;
-  for (const auto& r : have.records) ++count[convert::Deterministic(r).SerializeAsString()];
+  for (const auto& r : have.records) ++count[io::Deterministic(r).SerializeAsString()];
   std::size_t missing = 0;
   for (const auto& r : want.records)
-    if (--count[convert::Deterministic(r).SerializeAsString()] < 0) ++missing;
+    if (--count[io::Deterministic(r).SerializeAsString()] < 0) ++missing;
   return missing;
 }
 

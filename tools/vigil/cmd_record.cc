@@ -4,7 +4,7 @@
 #include <iostream>
 #include <sstream>
 
-#include "services/convert/recording_convert.h"
+#include "services/io/record_codec.h"
 #include "services/io/recording.h"
 #include "tools/common/cli.h"
 #include "tools/common/output.h"
@@ -22,7 +22,7 @@ std::string Json(const google::protobuf::Message& m) {
   return s;
 }
 
-using convert::Deterministic;  // a record without its wall-clock stamps (what diff compares)
+using io::Deterministic;  // a record without its wall-clock stamps (what diff compares)
 
 void PrintTail(const io::Recording& rec) {
   if (rec.damage)

@@ -4,7 +4,7 @@
 #include <iostream>
 #include <map>
 
-#include "services/convert/recording_convert.h"
+#include "services/io/record_codec.h"
 #include "tools/common/cli.h"
 #include "tools/common/output.h"
 #include "tools/common/plot.h"
@@ -43,7 +43,7 @@ int Report(const std::vector<std::string>& args) {
     slack[i].title = "stationary " + std::to_string(spec.stationary[i].id);
   }
   for (const auto& r : rec.records) {
-    if (!convert::FromRecord(r, &e)) continue;
+    if (!io::FromRecord(r, &e)) continue;
     if (const auto* w = std::get_if<sim::WorldState>(&e.payload)) {
       for (std::size_t i = 0; i < w->slack.size() && i < slack.size(); ++i)
         slack[i].x.push_back(w->time), slack[i].y.push_back(w->slack[i]);

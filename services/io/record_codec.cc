@@ -1,6 +1,6 @@
-#include "services/convert/recording_convert.h"
+#include "services/io/record_codec.h"
 
-namespace vigil::convert {
+namespace vigil::io {
 
 namespace {
 template <typename Array, typename Field>
@@ -166,4 +166,4 @@ pb::Record Deterministic(pb::Record r) {
   return r;
 }
 
-}  // namespace vigil::convert
+}  // namespace vigil::io
