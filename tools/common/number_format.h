@@ -1,7 +1,7 @@
 #pragma once
 /// \file
-/// How the `vigil` sub-commands print numbers: one function for people, one for files that are
-/// read back.
+/// How the `vigil` sub-commands print numbers for people (numbers in tables that are read back:
+/// io::ExactNum, services/io/sweep_table.h).
 
 #include <string>
 
@@ -11,9 +11,5 @@ namespace vigil {
 /// prints as 0: replays and LP cross-checks leave rounding noise (-3.5e-15 litres) on values that
 /// are zero.
 std::string Num(double v, int significant = 6);
-
-/// The shorter of %.15g and %.17g that reads back as exactly `v`, for tables that are read back
-/// (a merged sweep recomputes its summaries bit for bit).
-std::string ExactNum(double v);
 
 }  // namespace vigil
