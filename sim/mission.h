@@ -4,8 +4,11 @@
 /// the sensors report, and which Coordinator decides for the agents. The runtime (world, sensors,
 /// agents, planner, logger, lock-step, transports, recording) is the same for every mission.
 ///
-/// Adding a mission: implement Mission, add one line to FindMission() in sim/mission.cc, and name
-/// it in the scenario's `runtime.mission`.
+/// Adding a mission (docs/development.md, "Add a mission"): in its own folder sim/<mission>/,
+/// implement Mission and, when it needs settings of its own, a MissionConfig struct
+/// (sim/mission_config.h); give those settings a section of the scenario schema
+/// (idl/proto/scenario.proto); add one line to Missions() in sim/mission.cc and one reader line to
+/// services/convert/mission_configs.cc; name it in the scenario's `runtime.mission`.
 
 #include <memory>
 #include <span>

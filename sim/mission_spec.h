@@ -1,8 +1,9 @@
 #pragma once
 /// \file
 /// What a runtime run flies, in plain C++ (built from the scenario by
-/// services/convert/runtime_convert): the stationary agents, the mobile agents, the base, and the
-/// runtime options. Field paths of Validate() use the scenario file's names.
+/// services/convert/runtime_convert): the stationary agents, the mobile agents, the base, the
+/// runtime options every mission shares, and the mission's own configuration (MissionConfig,
+/// owned by the mission's folder). Field paths of Validate() use the scenario file's names.
 
 #include <cstdint>
 #include <memory>
@@ -11,6 +12,7 @@
 
 #include "core/common/field_error.h"
 #include "core/common/geometry.h"
+#include "sim/mission_config.h"
 
 namespace vigil::sim {
 
@@ -59,8 +61,6 @@ struct RuntimeSpec {
   Variant variant = Variant::kCentral;
   double step = 0.1;
   double mission_time = 100.0;
-  std::string heuristic = "edf";
-  double fuel_reserve = 0.0;
   std::uint32_t sensors_per_process = 1;
   double step_timeout = 10.0;
   /// Seconds the world holds the clock for a lost logger before it ends the run ("logger lost").
@@ -68,10 +68,6 @@ struct RuntimeSpec {
   /// Deterministic fault schedule, sorted by step (stable). Validate() checks it against the plan.
   std::vector<FaultSpec> faults;
 };
-
-/// The pursuit mission's model (sim/pursuit/pursuit_runtime_mission.h); set only when
-/// `runtime.mission` is "pursuit".
-struct PursuitSetup;
 
 struct MissionSpec {
   std::string name;
@@ -81,7 +77,15 @@ struct MissionSpec {
   bool has_base = false;
   Point2 base = Point2::Zero();
   RuntimeSpec runtime;
-  std::shared_ptr<const PursuitSetup> pursuit;
+  /// The configuration of the mission `runtime.mission` names (its own struct, e.g.
+  /// sim::VisitationConfig); null when the scenario gives none (the mission's defaults apply).
+  std::shared_ptr<const MissionConfig> config;
+
+  /// `config` as the mission's own type, or nullptr when it is absent or of another mission.
+  template <typename T>
+  const T* ConfigAs() const {
+    return dynamic_cast<const T*>(config.get());
+  }
 
   /// Number of steps: ceil(mission_time / step).
   std::uint64_t Steps() const;

@@ -2,12 +2,11 @@
 
 #include "sim/lockstep.h"
 
-#include "services/convert/pursuit_convert.h"
+#include "services/convert/mission_configs.h"
 #include "services/convert/sensor_entries.h"
 #include "services/io/input_error.h"
 #include "services/io/json_message.h"
 #include "sim/mission.h"
-#include "sim/pursuit/pursuit_runtime_mission.h"
 
 namespace vigil::convert {
 
@@ -49,8 +48,6 @@ sim::MissionSpec ToMissionSpec(const pb::Scenario& sc, const std::string& source
   // Absent fields take their documented defaults; a 0 given is refused by Validate().
   if (r.has_step()) s.runtime.step = r.step();
   if (r.has_mission_time()) s.runtime.mission_time = r.mission_time();
-  if (!r.heuristic().empty()) s.runtime.heuristic = r.heuristic();
-  s.runtime.fuel_reserve = r.fuel_reserve();
   if (r.has_sensors_per_process()) s.runtime.sensors_per_process = r.sensors_per_process();
   if (r.has_step_timeout()) s.runtime.step_timeout = r.step_timeout();
   if (r.has_logger_grace()) s.runtime.logger_grace = r.logger_grace();
@@ -70,18 +67,7 @@ sim::MissionSpec ToMissionSpec(const pb::Scenario& sc, const std::string& source
     throw io::InputError(source, "runtime.mission",
                          "expected one of: " + names + ", got \"" + s.runtime.mission + "\"");
   }
-  if (s.runtime.mission == "pursuit" && sc.has_pursuit()) {
-    const PursuitScenario ps = PursuitFromScenario(sc, source);
-    auto setup = std::make_shared<sim::PursuitSetup>();
-    setup->problem = ps.problem;
-    setup->config.planner = ps.planner;
-    setup->config.seed = sc.seed();
-    setup->config.planner_work_limit = ps.planner_work_limit;
-    setup->config.planner_seconds = ps.planner_time_limit;
-    setup->stationary_ids = ps.stationary_ids;
-    if (!r.has_mission_time()) s.runtime.mission_time = ps.problem.mission_time;
-    s.pursuit = std::move(setup);
-  }
+  ReadMissionConfig(sc, source, &s);  // the mission's own part of the scenario
   if (auto e = s.Validate()) throw io::InputError(source, ToFileIndex(*e, sensors));
   if (auto e = mission->Validate(s)) throw io::InputError(source, ToFileIndex(*e, sensors));
   return s;

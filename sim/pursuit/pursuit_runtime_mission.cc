@@ -12,8 +12,10 @@ namespace {
 constexpr double kEps = 1e-9;
 
 const PursuitSetup& SetupOf(const MissionSpec& spec) {
-  if (!spec.pursuit) throw std::logic_error("the pursuit mission needs MissionSpec::pursuit");
-  return *spec.pursuit;
+  const auto* setup = spec.ConfigAs<PursuitSetup>();
+  if (setup == nullptr)
+    throw std::logic_error("the pursuit mission needs a PursuitSetup in MissionSpec::config");
+  return *setup;
 }
 
 // Problem node of a scenario node id (0 = the base).
@@ -208,15 +210,16 @@ std::unique_ptr<SensorModel> PursuitRuntimeMission::MakeSensorModel(const Missio
 }
 
 Validation PursuitRuntimeMission::Validate(const MissionSpec& spec) const {
-  if (!spec.pursuit)
+  const auto* setup = spec.ConfigAs<PursuitSetup>();
+  if (setup == nullptr)
     return FieldError{"pursuit", "a pursuit section (the intruder model and the planner)", "none"};
   if (spec.runtime.variant != Variant::kCentral)
     return FieldError{"runtime.variant",
                       "central (the pursuit mission's central authority is vigil-planner)",
                       VariantName(spec.runtime.variant)};
-  const auto& ids = spec.pursuit->stationary_ids;
+  const auto& ids = setup->stationary_ids;
   if (ids.size() < spec.stationary.size() ||
-      spec.pursuit->problem.stationary_count() != static_cast<int>(spec.stationary.size()))
+      setup->problem.stationary_count() != static_cast<int>(spec.stationary.size()))
     return FieldError{"stationary", "the stationary agents of the pursuit problem",
                       std::to_string(spec.stationary.size()) + " entries"};
   for (std::size_t i = 0; i < spec.stationary.size(); ++i)

@@ -24,16 +24,9 @@
 
 #include "sim/mission.h"
 #include "sim/pursuit/pursuit_mission.h"
+#include "sim/pursuit/pursuit_setup.h"
 
 namespace vigil::sim {
-
-/// What MissionSpec::pursuit holds: the core problem and the planner settings, and the
-/// scenario ids of the problem's nodes (index -> id; the base is node n, id 0).
-struct PursuitSetup {
-  pursuit::PursuitProblem problem;
-  PursuitMissionConfig config;
-  std::vector<std::uint32_t> stationary_ids;
-};
 
 class PursuitRuntimeMission : public Mission {
  public:
@@ -42,8 +35,8 @@ class PursuitRuntimeMission : public Mission {
   std::unique_ptr<GroundTruth> MakeGroundTruth(const MissionSpec& spec) const override;
   std::unique_ptr<SensorModel> MakeSensorModel(const MissionSpec& spec,
                                                std::uint32_t stationary) const override;
-  /// Needs the scenario's `pursuit` section, the central variant, and the same stationary agents
-  /// as the problem.
+  /// Needs the scenario's `pursuit` section (MissionSpec::config holding a PursuitSetup), the
+  /// central variant, and the same stationary agents as the problem.
   Validation Validate(const MissionSpec& spec) const override;
   /// Central only for now: agents that lose the planner hold their positions.
   bool SupportsDecentralized() const override { return false; }

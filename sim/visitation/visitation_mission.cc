@@ -1,10 +1,17 @@
 #include "sim/visitation/visitation_mission.h"
 
+#include <cmath>
 #include <set>
 
 #include "sim/visitation/next_destination.h"
 
 namespace vigil::sim {
+
+const VisitationConfig& VisitationConfig::Of(const MissionSpec& spec) {
+  static const VisitationConfig defaults;
+  const auto* c = spec.ConfigAs<VisitationConfig>();
+  return c != nullptr ? *c : defaults;
+}
 
 std::vector<AgentCommand> VisitationCoordinator::Decide(
     const Knowledge& k, const std::vector<std::uint32_t>& deciding) {
@@ -34,7 +41,7 @@ std::vector<AgentCommand> VisitationCoordinator::Decide(
       c.slack.push_back(k.Slack(i));
       c.excluded.push_back(claimed.count(static_cast<std::int32_t>(spec_.stationary[i].id)) > 0);
     }
-    const int choice = NextDestination(spec_.runtime.heuristic, c);
+    const int choice = NextDestination(config_.heuristic, c);
     if (choice < 0) continue;  // every object is claimed: wait here a step
     std::int32_t dest =
         static_cast<std::int32_t>(spec_.stationary[static_cast<std::size_t>(choice)].id);
@@ -43,7 +50,7 @@ std::vector<AgentCommand> VisitationCoordinator::Decide(
       const Point2 target = spec_.NodePosition(dest);
       const double need = ((target - c.position).norm() + (spec_.base - target).norm()) / m->speed *
                               m->consumption_rate +
-                          spec_.runtime.fuel_reserve;
+                          config_.fuel_reserve;
       if (s.fuel < need) dest = kBaseNode;
     }
     if (dest > 0) claimed.insert(dest);
@@ -57,7 +64,10 @@ std::unique_ptr<Coordinator> VisitationMission::MakeCoordinator(const MissionSpe
 }
 
 Validation VisitationMission::Validate(const MissionSpec& spec) const {
-  return ValidateHeuristic(spec.runtime.heuristic);
+  const VisitationConfig& c = VisitationConfig::Of(spec);
+  if (!std::isfinite(c.fuel_reserve) || c.fuel_reserve < 0)
+    return FieldError{"runtime.fuel_reserve", "a number >= 0", PrintNumber(c.fuel_reserve)};
+  return ValidateHeuristic(c.heuristic);
 }
 
 }  // namespace vigil::sim

@@ -6,23 +6,27 @@
 /// fuel would not last to the choice and back to the base.
 
 #include "sim/mission.h"
+#include "sim/visitation/visitation_config.h"
 
 namespace vigil::sim {
 
 class VisitationCoordinator : public Coordinator {
  public:
-  explicit VisitationCoordinator(const MissionSpec& spec) : spec_(spec) {}
+  explicit VisitationCoordinator(const MissionSpec& spec)
+      : spec_(spec), config_(VisitationConfig::Of(spec)) {}
   std::vector<AgentCommand> Decide(const Knowledge& k,
                                    const std::vector<std::uint32_t>& deciding) override;
 
  private:
   const MissionSpec& spec_;
+  const VisitationConfig& config_;
 };
 
 class VisitationMission : public Mission {
  public:
   std::string Name() const override { return "visitation-team"; }
   std::unique_ptr<Coordinator> MakeCoordinator(const MissionSpec& spec) const override;
+  /// Checks the mission's configuration (VisitationConfig): the heuristic and the fuel reserve.
   Validation Validate(const MissionSpec& spec) const override;
 };
 
