@@ -6,7 +6,15 @@
 /// Departures from the printed text (docs/seed-notes.md §3.3):
 /// - a branch's probability is the Markov conditional P(next | current), not 1/|Gamma| over the
 ///   neighbours that survive pruning; pruned mass is removed and the surviving paths are
-///   renormalised (Bayes' rule on the empty queries), so the set always carries mass one;
+///   renormalised, so the set always carries mass one. This is a truncation of the Markov prior
+///   to the paths the empty queries leave possible, not Bayes' rule: a path keeps its whole prior
+///   probability when some credible speed (>= mu - 3 sigma) makes it consistent with every empty
+///   query, and drops out only when none does. The Bayes posterior would weight each path by the
+///   likelihood of the empty queries on it, P(the intruder had not passed the queried nodes by the
+///   query times | path) over the speed distribution, and would condition the speed too (the
+///   interception model below keeps the prior speed). Both agree only when that likelihood is 0
+///   or 1 on every path; issue 16 reports differences of 0.06-0.15 from a Monte Carlo posterior
+///   on small cases;
 /// - (3.43) is the probability P(D / t_f <= V <= D / t_i) with windows measured from the
 ///   detection time; (3.46)-(3.49) combine occurrences (a node passed twice, several loitering
 ///   agents) as the probability of a union of speed intervals, never as a sum, so

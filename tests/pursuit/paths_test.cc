@@ -48,7 +48,8 @@ TEST(Paths, MarkovConditionalsNotEvenSplits) {
 TEST(Paths, EmptyQueryPrunesAndMassIsRenormalised) {
   // Node 2 queried empty at time 5: the intruder would have reached it by 10/7 = 1.43 at the
   // slowest credible speed, so 1 -> 2 is impossible; the printed 1/|Gamma| re-split is replaced by
-  // Bayes' rule: 1 -> 0 keeps all the mass, split by the chain's next step.
+  // truncation and renormalisation of the Markov prior: 1 -> 0 keeps all the mass, split by the
+  // chain's next step (here the likelihood of the query is 0 or 1, so this is also Bayes' rule).
   const RoadNetwork roads = testing::LineRoads();
   const IntruderModel model = IntruderModel::Uniform(roads, SpeedDistribution(10.0, 1.0));
   const PathSet s = GeneratePaths(roads, model, {1, 0.0}, {{2, 5.0}}, 1.2);
