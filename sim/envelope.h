@@ -6,7 +6,8 @@
 ///
 /// Extending: a mission that needs a new message type adds a struct to a sim/msg/ header, a
 /// Topic value (clock.h), an alternative here, a Protobuf mirror (idl/proto/recording.proto) and
-/// an IDL mirror (idl/dds/), with their conversions.
+/// an IDL mirror (idl/dds/), with their conversions; docs/development.md, "Add a topic", lists
+/// every file (ten places).
 
 #include <cstdint>
 #include <string>
