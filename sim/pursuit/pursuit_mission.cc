@@ -79,7 +79,9 @@ PlanResult PursuitCoordinator::Decide(const TeamState& state) {
   if (config_.planner_work_limit > 0) stop = StopCondition::AfterWork(config_.planner_work_limit);
   if (config_.planner_seconds > 0.0)
     stop = StopCondition::AnyOf({stop, StopCondition::AfterSeconds(config_.planner_seconds)});
-  return Solve({problem_, request}, options, stop);
+  PlanResult result = Solve({problem_, request}, options, stop);
+  if (config_.on_decision) config_.on_decision(request, result);
+  return result;
 }
 
 PursuitMissionResult RunPursuitMission(const PursuitProblem& problem,

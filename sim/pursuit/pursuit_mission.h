@@ -11,6 +11,7 @@
 ///  - RunPursuitMission: the lock-step loop that wires them in one process.
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,9 @@ struct PursuitMissionConfig {
   double planner_seconds = 0.0;          ///< wall-clock budget per decision (0 = none)
   bool keep_trace = false;               ///< keep every decision and intruder event
   int max_decisions = 1000000;           ///< guard against degenerate inputs (tiny flights)
+  /// When set, called after every decision with what the authority knew and what the planner
+  /// answered: for probes that re-plan the same request another way (tests/pursuit).
+  std::function<void(const pursuit::PlanRequest&, const pursuit::PlanResult&)> on_decision;
 };
 
 /// One decision of the central authority.

@@ -1,9 +1,9 @@
 // Offering the base as a destination (what the planners do when fuel is modelled, seed §3.3.1)
 // on the seed's runs, where fuel is ignored: the exhaustive mobileAgentsAction (Algorithm 3.7)
-// searches a superset of team actions, so its decision cost never rises (docs/seed-notes.md,
-// "Algorithm 3.7 in-flight agents"). The base is offered here by
-// giving every agent a tank that never runs dry (capacity 1e9, consumption 0): nothing else of
-// the problem changes. `build/tests/vigil_test_pursuit --gtest_filter='BaseOffer.*'` prints how
+// searches a superset of team actions, so its decision cost never rises, and in some states of a
+// real mission it falls (docs/seed-notes.md, "Algorithm 3.7 in-flight agents"). The base is offered
+// here by giving every agent a tank that never runs dry (capacity 1e9, consumption 0): nothing else
+// of the problem changes. `build/tests/vigil_test_pursuit --gtest_filter='BaseOffer.*'` prints how
 // many states cost less with the base offered, and the largest drop.
 #include <gtest/gtest.h>
 
@@ -13,6 +13,7 @@
 #include "core/common/rng.h"
 #include "core/pursuit/planner.h"
 #include "services/convert/pursuit_convert.h"
+#include "sim/pursuit/pursuit_sweep.h"
 #include "tests/support/test_support.h"
 
 namespace vigil::pursuit {
@@ -103,9 +104,41 @@ TEST(BaseOffer, NeverRaisesTheDecisionCost) {
       }
     }
   }
-  // Issue 16 reports a state where the base lowers the cost (0.8639 against 0.8643); none of these
-  // states is one (0 of 200 when this test was written): the count is printed, not asserted.
+  // Random states rarely show it (0 of 200 when this test was written; the mission below does):
+  // the count is printed, not asserted.
   std::printf("%d of %d states cost less with the base offered\n", lower, states);
+}
+
+// The decisions of one real mission (A2 with costs (beta, gamma) = (1, 30), t_search = 1.5,
+// run seed 1, as `vigil sweep replay sim/scenarios/pursuit-A2.json --beta 1 --gamma 30
+// --depth 1.5 --seed 1` flies it): each request the authority made is planned again with the
+// base offered. Late in that mission (t = 26.69) the base lowers the cost, 1.0665 against 1.0681:
+// a base visit does not only waste time.
+TEST(BaseOffer, LowersTheDecisionCostInSomeStatesOfAMission) {
+  const auto sc = convert::LoadPursuitScenario(test::SourcePath("sim/scenarios/pursuit-A2.json"));
+  const PursuitProblem problem = sim::PointProblem(sc.problem, {1.5, 1.0, 30.0});
+  sim::PursuitMissionConfig config;
+  config.seed = 1;
+  config.planner_work_limit = sc.planner_work_limit;
+  int decisions = 0, lower = 0;
+  config.on_decision = [&](const PlanRequest& request, const PlanResult& r) {
+    if (r.status != SolveStatus::kOptimal) return;
+    ++decisions;
+    const Costs c = DecisionCosts(problem, request);
+    EXPECT_NEAR(c.without_base, r.cost, 1e-12);
+    EXPECT_LE(c.with_base, c.without_base + 1e-12) << "t = " << request.state.time;
+    if (c.with_base < c.without_base - 1e-12) {
+      ++lower;
+      std::printf(
+          "A2 (1, 30), t_search 1.5, seed 1, t = %.4f: decision cost %.6f with the base "
+          "offered, %.6f without\n",
+          request.state.time, c.with_base, c.without_base);
+    }
+  };
+  sim::RunPursuitMission(problem, config);
+  std::printf("%d of %d decisions cost less with the base offered\n", lower, decisions);
+  EXPECT_GT(decisions, 10);
+  EXPECT_GE(lower, 1);
 }
 
 }  // namespace
