@@ -9,6 +9,8 @@
 
 namespace vigil::sim {
 
+/// Base of every mission's own configuration; polymorphic so MissionSpec::ConfigAs<T>() can tell
+/// one mission's struct from another's.
 class MissionConfig {
  public:
   virtual ~MissionConfig() = default;

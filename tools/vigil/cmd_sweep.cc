@@ -63,9 +63,7 @@ int RunSweepCommand(const std::vector<std::string>& args) {
       "bench`)");
   p.Positional("SCENARIO", "pursuit scenario file (JSON, e.g. sim/scenarios/pursuit-A2.json)",
                &scenario);
-  p.Option("planner", "action (mobileAgentsAction, Alg. 3.7) or local (localSearch, Alg. 3.8)",
-           &planner);
-  p.Choices("planner", {"action", "local"});
+  sweep::AddPlannerOption(p, &planner);
   p.Option("depths", "search depths t_search, comma-separated (required)", &depths);
   p.Option("costs", "'seed' = (1,t_m),(t_m,1),(t_m^2,1), or BETA:GAMMA,...", &costs);
   p.Option("runs", "missions per point", &runs);

@@ -11,6 +11,7 @@
 
 #include "core/pursuit/planner.h"
 #include "services/io/sweep_table.h"
+#include "tools/common/cli.h"
 
 namespace vigil::cmd::sweep {
 
@@ -21,8 +22,11 @@ int Replay(const std::vector<std::string>& args);
 int Bench(const std::vector<std::string>& args);
 
 /// "local" -> localSearch (Alg. 3.8), anything else -> mobileAgentsAction (Alg. 3.7); the
-/// callers' ArgParser admits only "action" and "local".
+/// callers' ArgParser admits only "action" and "local" (AddPlannerOption).
 pursuit::PlannerKind ParsePlanner(const std::string& name);
+
+/// Declares `--planner action|local` on `parser`, read into `planner`.
+void AddPlannerOption(cli::ArgParser& parser, std::string* planner);
 
 /// Creates `dir` (and its parents); a UsageError when it is empty (`--out DIR` missing).
 void EnsureOutDir(const std::string& dir);

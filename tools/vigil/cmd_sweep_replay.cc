@@ -18,8 +18,7 @@ int Replay(const std::vector<std::string>& args) {
   cli::ArgParser p("vigil sweep replay",
                    "replays one run of a sweep (seed from runs.csv) and prints its metrics");
   p.Positional("SCENARIO", "pursuit scenario file (JSON)", &scenario);
-  p.Option("planner", "action (mobileAgentsAction) or local (localSearch)", &planner);
-  p.Choices("planner", {"action", "local"});
+  AddPlannerOption(p, &planner);
   p.Option("depth", "search depth t_search (default: the scenario's)", &depth);
   p.Option("beta", "cost of not capturing (default: the scenario's)", &beta);
   p.Option("gamma", "cost of missed deadlines (default: the scenario's)", &gamma);

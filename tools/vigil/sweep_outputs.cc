@@ -18,6 +18,12 @@ pursuit::PlannerKind ParsePlanner(const std::string& name) {
   return name == "local" ? pursuit::PlannerKind::kLocal : pursuit::PlannerKind::kAction;
 }
 
+void AddPlannerOption(cli::ArgParser& parser, std::string* planner) {
+  parser.Option("planner", "action (mobileAgentsAction, Alg. 3.7) or local (localSearch, Alg. 3.8)",
+                planner);
+  parser.Choices("planner", {"action", "local"});
+}
+
 void EnsureOutDir(const std::string& dir) {
   if (dir.empty()) throw cli::UsageError("--out DIR is required");
   runsum::MakeDirs(dir);
