@@ -1,10 +1,13 @@
 #include "tests/support/test_support.h"
 
+#include <gtest/gtest.h>
+
 #include <sys/wait.h>
 #include <unistd.h>
 #include <atomic>
 #include <cstdio>
 #include <filesystem>
+#include <iostream>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -24,6 +27,11 @@ ScratchDir::ScratchDir(const std::string& tag) {
 }
 
 ScratchDir::~ScratchDir() {
+  // A failed test keeps its files (logs, recordings) for whoever reads the failure.
+  if (::testing::Test::HasFailure()) {
+    std::cerr << "kept for the failed test: " << path_ << "\n";
+    return;
+  }
   std::error_code ec;
   std::filesystem::remove_all(path_, ec);
 }
