@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "services/io/recording.h"
+#include "tests/dds/set_support.h"
 #include "tests/support/test_support.h"
 #include "tools/common/run_summary.h"
 
@@ -23,7 +24,9 @@ TEST_P(ExternalAgent, JoinsACentralSetAsAgent2AndVisitsWhereThePlannerSendsIt) {
   const bool secure = GetParam();
   test::ScratchDir dir("dds-external");
   const std::string profile = test::SourcePath("deploy/profiles/vigil.xml");
-  const std::string scenario = test::SourcePath("sim/scenarios/visitation-team.json");
+  // Secure: the shipped scenario in 7 processes (fewer handshakes, see set_support.h).
+  const std::string scenario =
+      secure ? test::PackedScenario(dir) : test::SourcePath("sim/scenarios/visitation-team.json");
   const std::string domain = secure ? "147" : "127";
   std::string security = " --insecure", agent_security;
   if (secure) {

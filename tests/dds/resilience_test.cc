@@ -187,10 +187,9 @@ TEST(SecondSet, ASecondWorldOnTheDomainIsRefusedAndTheRunningSetNeverNotices) {
   EXPECT_NE(w.err.find("domain 138 is in use"), std::string::npos) << w.err;
   // A second launch by mistake is refused the same way.
   ScratchDir dir2("second-launch");
-  const auto l2 =
-      RunVigil({"launch", SourcePath(kScenario), "--domain", "138", "--mission-time", "5",
-                "--discovery-timeout", "20", "--out", dir2.path(), "--profile", Profile(),
-                "--insecure"});
+  const auto l2 = RunVigil({"launch", SourcePath(kScenario), "--domain", "138", "--mission-time",
+                            "5", "--discovery-timeout", "20", "--out", dir2.path(), "--profile",
+                            Profile(), "--insecure"});
   EXPECT_EQ(l2.exit_code, 1);
   EXPECT_NE(l2.err.find("domain 138 is in use"), std::string::npos) << l2.err;
   ASSERT_EQ(WaitExit(launcher, 120), 0);

@@ -16,11 +16,12 @@ namespace vigil::test {
 namespace {
 
 // A secure start-up can take long on a loaded machine (every pair of participants does a
-// handshake): a set that never reached step 0 is started again, up to three times in all.
+// handshake): the set is the shipped scenario packed into 7 processes, and one that never reached
+// step 0 is started again, up to three times in all.
 CommandResult LaunchSecure(const ScratchDir& dir, int domain, const std::string& mission_time,
                            const std::vector<std::string>& extra = {}) {
   std::vector<std::string> args{"launch",
-                                SourcePath(kScenario),
+                                PackedScenario(dir),
                                 "--domain",
                                 std::to_string(domain),
                                 "--mission-time",
@@ -114,7 +115,7 @@ TEST(SecureSet, AHolderOfAgent1sCertificateCannotSpeakForAnyoneElse) {
   ScratchDir plain("sec-plain2"), secure("sec-holder"), idir("sec-holder-intruder");
   ScratchDir pki("sec-pki");
   const std::string sec = pki.File("set");
-  const auto init = RunVigil({"security", "init", sec, "--scenario", SourcePath(kScenario)});
+  const auto init = RunVigil({"security", "init", sec, "--scenario", PackedScenario(pki)});
   ASSERT_EQ(init.exit_code, 0) << init.err;
   const auto p = LaunchSecure(plain, 144, "20", {"--insecure"});
   ASSERT_EQ(p.exit_code, 0) << p.err;

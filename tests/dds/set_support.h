@@ -24,6 +24,18 @@ inline const std::string kScenario = "sim/scenarios/visitation-team.json";
 
 inline std::string Profile() { return test::SourcePath("deploy/profiles/vigil.xml"); }
 
+/// The shipped scenario with three stationary agents per vigil-sensor process (a set of 7
+/// processes): a secure set does one handshake per pair of participants, so fewer participants
+/// start more reliably on a loaded machine (docs/security.md). Written into `dir`; returns its
+/// path.
+inline std::string PackedScenario(const test::ScratchDir& dir) {
+  auto text = test::ReadTextFile(test::SourcePath(kScenario));
+  text.replace(text.find("\"runtime\": {"), 12, "\"runtime\": {\n    \"sensors_per_process\": 3,");
+  const std::string path = dir.File("team-packed.json");
+  test::WriteTextFile(path, text);
+  return path;
+}
+
 // A set whose start-up never reaches step 0 is started once more, and the retry is printed. The
 // two start-up races that used to cause this (a lock-order deadlock and a lost ready announcement,
 // docs/runtime.md) are fixed; the retry stays as a guard for a loaded CI machine.
@@ -67,12 +79,12 @@ inline int LaunchInBackground(const test::ScratchDir& dir, int domain,
                               const std::string& mission_time = "100000",
                               const std::string& extra = "",
                               const std::string& scenario = kScenario) {
-  const auto r =
-      test::RunShell("(" + std::string(VIGIL_CLI) + " launch " + test::SourcePath(scenario) +
-                     " --domain " + std::to_string(domain) + " --mission-time " + mission_time +
-                     " --discovery-timeout 90 --out " + dir.path() + " --profile " + Profile() +
-                     " --insecure" + extra + " > " + dir.File("launch.out") + " 2> " + dir.File("launch.err") +
-                     "; echo $? > " + dir.File("launch.exit") + ") > /dev/null 2>&1 & echo $!");
+  const auto r = test::RunShell(
+      "(" + std::string(VIGIL_CLI) + " launch " + test::SourcePath(scenario) + " --domain " +
+      std::to_string(domain) + " --mission-time " + mission_time +
+      " --discovery-timeout 90 --out " + dir.path() + " --profile " + Profile() + " --insecure" +
+      extra + " > " + dir.File("launch.out") + " 2> " + dir.File("launch.err") + "; echo $? > " +
+      dir.File("launch.exit") + ") > /dev/null 2>&1 & echo $!");
   return std::stoi(r.out);
 }
 

@@ -148,7 +148,7 @@ int main(int argc, char** argv) {
   pqos.name(me);
   if (!security.empty()) {
     // DDS Security: the builtin plugins, with this agent's identity and permissions.
-    const std::string f = "file:" + security + "/";
+    const std::string f = "file://" + security + "/";
     auto& props = pqos.properties().properties();
     props.emplace_back("dds.sec.auth.plugin", "builtin.PKI-DH");
     props.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_ca", f + "ca_cert.pem");
