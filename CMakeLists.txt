@@ -21,6 +21,7 @@ endif()
 
 option(VIGIL_BUILD_TESTS "Build the test suite" ON)
 option(VIGIL_BUILD_BENCHMARKS "Build the Google Benchmark executables" ON)
+option(VIGIL_WERROR "Treat warnings as errors on vigil's own targets (switch off for other compilers)" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(NLopt REQUIRED)
@@ -29,10 +30,15 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(Threads REQUIRED)
 
-# Warnings for vigil's own targets (generated code is compiled without them).
+# Warnings for vigil's own targets (generated code is compiled without them). They are errors
+# (VIGIL_WERROR, on by default) so that a new warning fails the build that introduced it instead of
+# piling up; a compiler with other warnings than the GCC 12 of Debian 12 can switch it off.
 function(vigil_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
                                            -Wold-style-cast -Wnull-dereference -Wno-missing-field-initializers)
+  if(VIGIL_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
 endfunction()
 
 # Every vigil target includes headers relative to the repository root, e.g. "core/common/stop_condition.h".

@@ -63,7 +63,9 @@ KillResult KillAndFinish(const ScratchDir& dir, int domain, const std::string& w
   }
   const auto pids = ChildPids(dir, who);
   EXPECT_EQ(pids.size(), 1u) << who;
-  if (!pids.empty()) EXPECT_EQ(kill(pids[0], SIGKILL), 0);
+  if (!pids.empty()) {
+    EXPECT_EQ(kill(pids[0], SIGKILL), 0);
+  }
   EXPECT_EQ(WaitExit(launcher, 120), 0) << "the set did not finish after " << who << " died";
   k.out = ReadTextFile(dir.File("launch.out"));
   k.err = ReadTextFile(dir.File("launch.err"));
@@ -116,8 +118,8 @@ INSTANTIATE_TEST_SUITE_P(
                       std::make_tuple(std::string("agent/2"), std::string("decentralized"), 132),
                       std::make_tuple(std::string("sensor/3"), std::string("central"), 133),
                       std::make_tuple(std::string("planner"), std::string("central"), 134)),
-    [](const auto& info) {
-      std::string n = std::get<0>(info.param) + "_" + std::get<1>(info.param);
+    [](const auto& param_info) {  // not `info`: the macro's own parameter has that name
+      std::string n = std::get<0>(param_info.param) + "_" + std::get<1>(param_info.param);
       for (auto& c : n)
         if (c == '/') c = '_';
       return n;

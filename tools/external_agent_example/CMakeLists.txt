@@ -3,3 +3,4 @@
 add_executable(vigil_external_agent external_agent.cc)
 target_link_libraries(vigil_external_agent PRIVATE vigil_idl)
 set_target_properties(vigil_external_agent PROPERTIES CXX_STANDARD 17)
+vigil_warnings(vigil_external_agent)

@@ -287,7 +287,7 @@ int Launch(const std::vector<std::string>& args) {
   // Fast DDS never discovers a newcomer on the ports of a participant that died while the others
   // still keep it (until its lease expires): every restarted process gets ids no one had.
   int next_participant_id = static_cast<int>(children.size()) + 2;
-  auto restart = [&](Child& c, const char* why) {
+  auto restart = [&](Child& c, const char* reason) {
     if (c.running) return;
     auto argv = RejoinArgv(c);
     argv.insert(argv.end(), {"--participant-id", std::to_string(next_participant_id)});
@@ -296,7 +296,7 @@ int Launch(const std::vector<std::string>& args) {
     std::swap(argv, c.argv);
     Spawn(c, true);
     std::swap(argv, c.argv);
-    std::cerr << "vigil launch: " << why << " " << c.name << " (pid " << c.pid << ")\n";
+    std::cerr << "vigil launch: " << reason << " " << c.name << " (pid " << c.pid << ")\n";
   };
   for (;;) {
     int status = 0;
