@@ -14,6 +14,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
   python3 python3-protobuf
+  clang-format clang-tidy
 )
 
 missing=()

@@ -16,6 +16,11 @@ add_test(NAME core_has_no_transport_includes
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_core_purity.cmake)
 set_tests_properties(core_has_no_transport_includes PROPERTIES LABELS "common")
 
+# Style (label style): clang-format over every tracked source; skips (exit 77) only when
+# clang-format is not installed.
+add_test(NAME clang_format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_format.sh ${VIGIL_SOURCE_ROOT})
+set_tests_properties(clang_format PROPERTIES LABELS style SKIP_RETURN_CODE 77)
+
 # Helpers shared by the test executables (scenario paths, temp dirs, running `vigil`).
 file(GLOB VIGIL_TEST_SUPPORT_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/support/*.cc")
 add_library(vigil_test_support STATIC ${VIGIL_TEST_SUPPORT_SOURCES})
