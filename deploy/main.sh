@@ -5,7 +5,10 @@
 #   usage: deploy/main.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash deploy/setup.sh && bash deploy/build.sh
+# Only what the job runs: the `vigil` command and the process executables `vigil launch` starts
+# (target vigil_processes, services/bin); the tests and benchmarks are deploy/test.sh's.
+bash deploy/setup.sh
+bash deploy/build.sh vigil vigil_processes
 BUILD_DIR=${VIGIL_BUILD_DIR:-build}
 "$BUILD_DIR/tools/vigil" launch sim/scenarios/visitation-team.json --out out/launch
 "$BUILD_DIR/tools/vigil" report out/launch/run.vrec --out out/launch/report
