@@ -23,6 +23,20 @@ option(VIGIL_BUILD_TESTS "Build the test suite" ON)
 option(VIGIL_BUILD_BENCHMARKS "Build the Google Benchmark executables" ON)
 option(VIGIL_WERROR "Treat warnings as errors on vigil's own targets (switch off for other compilers)" ON)
 
+# Sanitizer builds (deploy/sanitize.sh): every target of the build, generated code included, is
+# compiled and linked with -fsanitize=<list>. "address,undefined" also makes UBSan findings fatal.
+set(VIGIL_SANITIZE "" CACHE STRING "Sanitizers for the whole build: address,undefined | thread | empty")
+if(VIGIL_SANITIZE)
+  if(NOT VIGIL_SANITIZE MATCHES "^(address|undefined|thread|leak)(,(address|undefined|thread|leak))*$")
+    message(FATAL_ERROR "VIGIL_SANITIZE='${VIGIL_SANITIZE}': expected a list like address,undefined or thread")
+  endif()
+  add_compile_options(-fsanitize=${VIGIL_SANITIZE} -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${VIGIL_SANITIZE})
+  if(VIGIL_SANITIZE MATCHES "undefined")
+    add_compile_options(-fno-sanitize-recover=undefined)
+  endif()
+endif()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(NLopt REQUIRED)
 find_package(Protobuf REQUIRED)
@@ -38,6 +52,12 @@ function(vigil_warnings target)
                                            -Wold-style-cast -Wnull-dereference -Wno-missing-field-initializers)
   if(VIGIL_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
+  endif()
+  if(VIGIL_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # GCC 12's -Wmaybe-uninitialized is wrong under sanitizer instrumentation (it flags
+    # std::function inside libstdc++'s <regex> at -O1 -fsanitize=address); GCC's manual warns
+    # that -fsanitize changes which warnings it gives. The normal build still checks it.
+    target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
   endif()
 endfunction()
 

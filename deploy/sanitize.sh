@@ -1,0 +1,115 @@
+#!/usr/bin/env bash
+# Sanitizer builds (CI runs both after the normal tests; see docs/development.md).
+#   asan: build-asan/, ASan + UBSan (fatal), the unit tests (every ctest label but dds and style)
+#         and the fuzz targets, which replay their seed corpora and 20000 mutations of them.
+#   tsan: build-tsan/, TSan over the threads: ParallelFor (sim/monte_carlo), the pursuit sweep,
+#         the placement study, and a DDS process set (services/dds: Fast DDS listener threads
+#         against the process loops), flown once and compared with its in-process twin.
+# Each builds only the targets its tests need, with -O1 -g1 (line tables for the reports, a third
+# of the compile time of -O2 -g). A sanitizer report fails the job: ASan and UBSan abort the
+# process, TSan reports are written to BUILD/sanitizer-reports/ and any file there fails it.
+#   usage: deploy/sanitize.sh asan|tsan
+#   env:   VIGIL_JOBS (2), VIGIL_SANITIZE_DOMAIN (the DDS domain of the tsan process set, 231)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+kind=${1:-}
+JOBS=${VIGIL_JOBS:-2}
+root=$(pwd)
+
+# Areas (= ctest labels) of every tests/<area>/ with *_test.cc, but the DDS process sets.
+unit_areas() {
+  local d area
+  for d in tests/*/; do
+    area=$(basename "$d")
+    [ "$area" = dds ] && continue
+    if compgen -G "$d*_test.cc" >/dev/null; then echo "$area"; fi
+  done
+}
+unit_test_targets() {
+  local area
+  for area in $(unit_areas); do echo "vigil_test_$area"; done
+}
+fuzz_targets() {
+  local f
+  for f in tests/fuzz/*_fuzz.cc; do basename "$f" .cc; done
+}
+
+case "$kind" in
+  asan)
+    dir=build-asan
+    sanitize=address,undefined
+    mapfile -t targets < <(echo vigil; unit_test_targets; fuzz_targets)
+    ;;
+  tsan)
+    dir=build-tsan
+    sanitize=thread
+    targets=(vigil vigil_processes vigil_test_common vigil_test_pursuit vigil_test_placement)
+    ;;
+  *)
+    echo "usage: deploy/sanitize.sh asan|tsan" >&2
+    exit 2
+    ;;
+esac
+
+reports="$root/$dir/sanitizer-reports"
+if [ ! -f "$dir/build.ninja" ]; then
+  cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DVIGIL_SANITIZE="$sanitize" \
+    -DVIGIL_BUILD_BENCHMARKS=OFF
+fi
+start=$(date +%s)
+cmake --build "$dir" -j "$JOBS" --target "${targets[@]}"
+echo "sanitize $kind: built ${#targets[@]} targets in $(($(date +%s) - start)) s"
+
+rm -rf "$reports"
+mkdir -p "$reports"
+# Fails naming every report file a sanitizer left (TSan keeps running after a report).
+check_reports() {
+  if compgen -G "$reports/*" >/dev/null; then
+    echo "sanitize $kind: sanitizer reports in $reports:" >&2
+    for f in "$reports"/*; do
+      echo "== $f" >&2
+      head -60 "$f" >&2
+    done
+    return 1
+  fi
+}
+
+start=$(date +%s)
+status=0
+case "$kind" in
+  asan)
+    # log_path: reports of every process (the tests and the `vigil` they run) land in files.
+    export ASAN_OPTIONS="log_path=$reports/asan:detect_leaks=1:detect_stack_use_after_return=1:strict_string_checks=1:check_initialization_order=1"
+    export UBSAN_OPTIONS="log_path=$reports/ubsan:print_stacktrace=1:halt_on_error=1"
+    # By label, so that the placeholder test of the unbuilt vigil_test_dds (no label) stays out.
+    labels="^($(unit_areas | paste -sd '|')|fuzz)\$"
+    ctest --test-dir "$dir" --output-on-failure -j "$JOBS" --timeout 900 -L "$labels" || status=$?
+    ;;
+  tsan)
+    # log_path: every instrumented process (the tests, `vigil`, the DDS processes it launches)
+    # writes its reports to its own file; exitcode=66 also fails the process itself.
+    export TSAN_OPTIONS="suppressions=$root/deploy/tsan.supp:log_path=$reports/tsan:exitcode=66:second_deadlock_stack=1:history_size=4"
+    ctest --test-dir "$dir" --output-on-failure -j "$JOBS" --timeout 900 \
+      -R '^(ParallelFor\.|SweepCli\.|PlaceCli\.StudyIs)' || status=$?
+    domain=${VIGIL_SANITIZE_DOMAIN:-231}
+    out="$dir/tsan-launch"
+    rm -rf "$out"
+    scenario=sim/scenarios/visitation-team.json
+    if "$dir/tools/vigil" launch "$scenario" --variant central --domain "$domain" \
+      --mission-time 20 --discovery-timeout 120 --out "$out/dds"; then
+      "$dir/tools/vigil" run "$scenario" --in-process --quiet --variant central --mission-time 20 \
+        --out "$out/one" &&
+        "$dir/tools/vigil" record diff "$out/one/run.vrec" "$out/dds/run.vrec" || {
+        echo "sanitize tsan: the DDS run under TSan did not record what one process does" >&2
+        status=1
+      }
+    else
+      echo "sanitize tsan: the DDS process set failed under TSan (logs: $out/dds/logs)" >&2
+      status=1
+    fi
+    ;;
+esac
+check_reports || status=1
+echo "sanitize $kind: tests took $(($(date +%s) - start)) s, exit $status"
+exit $status
