@@ -16,10 +16,17 @@ add_test(NAME core_has_no_transport_includes
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_core_purity.cmake)
 set_tests_properties(core_has_no_transport_includes PROPERTIES LABELS "common")
 
-# Style (label style): clang-format over every tracked source; skips (exit 77) only when
-# clang-format is not installed.
+# Style (label style): clang-format over every tracked source, clang-tidy (.clang-tidy at the root)
+# over vigil's own translation units as this build compiles them. Both skip (exit 77) only when
+# the tool is not installed. VIGIL_TIDY_DIRS: the folders clang-tidy reads; core/ only by default
+# (~11 s of CPU per file: core/ alone is ~3 min on 2 cores, all four folders ~9 min).
+set(VIGIL_TIDY_DIRS "core" CACHE STRING "Folders the clang_tidy test checks (e.g. core;sim;services;tools)")
 add_test(NAME clang_format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_format.sh ${VIGIL_SOURCE_ROOT})
-set_tests_properties(clang_format PROPERTIES LABELS style SKIP_RETURN_CODE 77)
+add_test(NAME clang_tidy COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_tidy.sh ${VIGIL_SOURCE_ROOT}
+                                 ${CMAKE_BINARY_DIR} ${VIGIL_TIDY_DIRS})
+set_tests_properties(clang_format clang_tidy PROPERTIES LABELS style SKIP_RETURN_CODE 77)
+# clang-tidy runs two processes itself.
+set_tests_properties(clang_tidy PROPERTIES PROCESSORS 2 TIMEOUT 1200)
 
 # Helpers shared by the test executables (scenario paths, temp dirs, running `vigil`).
 file(GLOB VIGIL_TEST_SUPPORT_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/support/*.cc")

@@ -332,6 +332,7 @@ std::vector<std::pair<int, std::uint32_t>> PlacementEvaluator::Covered(
     std::span<const int> assignment) const {
   const Gathered c = Gather(assignment);
   std::vector<std::pair<int, std::uint32_t>> out;
+  out.reserve(static_cast<std::size_t>(c.count));
   for (int k = 0; k < c.count; ++k)
     out.emplace_back(c.loc[static_cast<std::size_t>(k)], c.mask[static_cast<std::size_t>(k)]);
   std::sort(out.begin(), out.end());
