@@ -37,6 +37,22 @@ if(VIGIL_SANITIZE)
   endif()
 endif()
 
+# libFuzzer (clang only): the fuzz targets in tests/fuzz become libFuzzer binaries instead of
+# seed-corpus replay tests; everything is instrumented for coverage, ASan and UBSan.
+option(VIGIL_LIBFUZZER "Build tests/fuzz as libFuzzer binaries (needs clang and its libFuzzer)" OFF)
+if(VIGIL_LIBFUZZER)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "VIGIL_LIBFUZZER needs clang (e.g. -DCMAKE_CXX_COMPILER=clang++-14), "
+                        "not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  if(VIGIL_SANITIZE)
+    message(FATAL_ERROR "VIGIL_LIBFUZZER brings its own sanitizers (address,undefined): leave VIGIL_SANITIZE empty")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(NLopt REQUIRED)
 find_package(Protobuf REQUIRED)

@@ -78,15 +78,35 @@ if(VIGIL_BUILD_BENCHMARKS)
   endif()
 endif()
 
-# Fuzz targets (tests/fuzz/*_fuzz.cc) are built as plain executables that replay a seeded
-# corpus of mutated inputs (tests/fuzz/fuzz_driver.h); there is no libFuzzer build.
+# Fuzz targets (tests/fuzz/*_fuzz.cc). By default each is a plain executable that replays its seed
+# corpus and a seeded series of mutations of it (tests/fuzz/fuzz_driver.cc): a deterministic ctest.
+# With VIGIL_LIBFUZZER=ON (clang) each is a libFuzzer binary (tests/fuzz/libfuzzer_main.cc) under
+# ASan + UBSan; its ctest fuzzes for 20000 runs from the seed corpus, keeping what it finds in the
+# build tree (fuzz-corpus/<target>), never in the source tree. Run one longer by hand, e.g.
+#   build-fuzz/tests/scenario_fuzz -max_total_time=60 build-fuzz/fuzz-corpus/scenario_fuzz tests/fuzz/corpus/scenario
 file(GLOB _fuzz_srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/fuzz/*_fuzz.cc")
 foreach(src ${_fuzz_srcs})
   get_filename_component(name "${src}" NAME_WE)
-  add_executable(${name} ${src} "${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_driver.cc")
+  if(VIGIL_LIBFUZZER)
+    # The seed corpus is the one the target names in SeedCorpusDir().
+    file(STRINGS "${src}" _dir_line REGEX "SeedCorpusDir\\(\\) *{ *return *\"[^\"]+\"")
+    string(REGEX MATCH "\"([^\"]+)\"" _ "${_dir_line}")
+    if(NOT CMAKE_MATCH_1)
+      message(FATAL_ERROR "${src}: no SeedCorpusDir() { return \"...\"; } to take the seed corpus from")
+    endif()
+    set(seeds "${VIGIL_SOURCE_ROOT}/${CMAKE_MATCH_1}")
+    set(work "${CMAKE_BINARY_DIR}/fuzz-corpus/${name}")
+    file(MAKE_DIRECTORY "${work}")
+    add_executable(${name} ${src} "${CMAKE_CURRENT_SOURCE_DIR}/fuzz/libfuzzer_main.cc")
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+    add_test(NAME ${name} COMMAND ${name} -runs=20000 -seed=1 "${work}" "${seeds}"
+             WORKING_DIRECTORY "${VIGIL_SOURCE_ROOT}")
+  else()
+    add_executable(${name} ${src} "${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_driver.cc")
+    add_test(NAME ${name} COMMAND ${name} --iterations 20000 --seed 1
+             WORKING_DIRECTORY "${VIGIL_SOURCE_ROOT}")
+  endif()
   target_link_libraries(${name} PRIVATE vigil_tools_common)
   vigil_warnings(${name})
-  add_test(NAME ${name} COMMAND ${name} --iterations 20000 --seed 1
-           WORKING_DIRECTORY "${VIGIL_SOURCE_ROOT}")
   set_tests_properties(${name} PROPERTIES LABELS fuzz)
 endforeach()

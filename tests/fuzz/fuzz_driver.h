@@ -1,10 +1,11 @@
 #pragma once
 /// \file
-/// A deterministic mutation fuzzer for the parsers. Each target defines FuzzOne() (libFuzzer's
-/// entry point shape: bytes in, nothing out) and the seed corpus directory; the driver mutates
-/// seed inputs with a seeded generator for N iterations. A crash or an uncaught exception other
-/// than the documented error types fails the test. No libFuzzer build and no sanitizer exist yet:
-/// the targets run in the ordinary build only.
+/// Fuzz targets for the parsers. Each target defines FuzzOne() (libFuzzer's entry point shape:
+/// bytes in, nothing out) and the seed corpus directory. Two drivers call it: fuzz_driver.cc
+/// (the default build) mutates the seed inputs with a seeded generator for N iterations, a
+/// deterministic ctest that also runs in the ASan + UBSan build (deploy/sanitize.sh asan);
+/// libfuzzer_main.cc (-DVIGIL_LIBFUZZER=ON, clang) hands FuzzOne to libFuzzer. A crash, a
+/// sanitizer report or an uncaught exception other than the documented error types fails.
 
 #include <cstddef>
 #include <cstdint>
