@@ -84,13 +84,13 @@ case "$kind" in
     export UBSAN_OPTIONS="log_path=$reports/ubsan:print_stacktrace=1:halt_on_error=1"
     # By label, so that the placeholder test of the unbuilt vigil_test_dds (no label) stays out.
     labels="^($(unit_areas | paste -sd '|')|fuzz)\$"
-    ctest --test-dir "$dir" --output-on-failure -j "$JOBS" --timeout 900 -L "$labels" || status=$?
+    ctest --test-dir "$dir" --output-on-failure --no-tests=error -j "$JOBS" --timeout 900 -L "$labels" || status=$?
     ;;
   tsan)
     # log_path: every instrumented process (the tests, `vigil`, the DDS processes it launches)
     # writes its reports to its own file; exitcode=66 also fails the process itself.
     export TSAN_OPTIONS="suppressions=$root/deploy/tsan.supp:log_path=$reports/tsan:exitcode=66:second_deadlock_stack=1:history_size=4"
-    ctest --test-dir "$dir" --output-on-failure -j "$JOBS" --timeout 900 \
+    ctest --test-dir "$dir" --output-on-failure --no-tests=error -j "$JOBS" --timeout 900 \
       -R '^(ParallelFor\.|SweepCli\.|PlaceCli\.StudyIs)' || status=$?
     domain=${VIGIL_SANITIZE_DOMAIN:-231}
     out="$dir/tsan-launch"
