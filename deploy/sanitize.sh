@@ -83,8 +83,11 @@ case "$kind" in
     export ASAN_OPTIONS="log_path=$reports/asan:detect_leaks=1:detect_stack_use_after_return=1:strict_string_checks=1:check_initialization_order=1"
     export UBSAN_OPTIONS="log_path=$reports/ubsan:print_stacktrace=1:halt_on_error=1"
     # By label, so that the placeholder test of the unbuilt vigil_test_dds (no label) stays out.
+    # PursuitFindings.* are Monte Carlo studies of the seed's findings, not unit tests: each ran
+    # > 3 min under ASan at -O1; the pursuit code they drive is covered by the other pursuit tests.
     labels="^($(unit_areas | paste -sd '|')|fuzz)\$"
-    ctest --test-dir "$dir" --output-on-failure --no-tests=error -j "$JOBS" --timeout 900 -L "$labels" || status=$?
+    ctest --test-dir "$dir" --output-on-failure --no-tests=error -j "$JOBS" --timeout 900 -L "$labels" \
+      -E '^PursuitFindings\.' || status=$?
     ;;
   tsan)
     # log_path: every instrumented process (the tests, `vigil`, the DDS processes it launches)
