@@ -21,6 +21,37 @@ endif()
 
 option(VIGIL_BUILD_TESTS "Build the test suite" ON)
 option(VIGIL_BUILD_BENCHMARKS "Build the Google Benchmark executables" ON)
+option(VIGIL_WERROR "Treat warnings as errors on vigil's own targets (switch off for other compilers)" ON)
+
+# Sanitizer builds (deploy/sanitize.sh): every target of the build, generated code included, is
+# compiled and linked with -fsanitize=<list>. "address,undefined" also makes UBSan findings fatal.
+set(VIGIL_SANITIZE "" CACHE STRING "Sanitizers for the whole build: address,undefined | thread | empty")
+if(VIGIL_SANITIZE)
+  if(NOT VIGIL_SANITIZE MATCHES "^(address|undefined|thread|leak)(,(address|undefined|thread|leak))*$")
+    message(FATAL_ERROR "VIGIL_SANITIZE='${VIGIL_SANITIZE}': expected a list like address,undefined or thread")
+  endif()
+  add_compile_options(-fsanitize=${VIGIL_SANITIZE} -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${VIGIL_SANITIZE})
+  if(VIGIL_SANITIZE MATCHES "undefined")
+    add_compile_options(-fno-sanitize-recover=undefined)
+  endif()
+endif()
+
+# libFuzzer (clang only): the fuzz targets in tests/fuzz become libFuzzer binaries instead of
+# seed-corpus replay tests; everything is instrumented for coverage, ASan and UBSan.
+option(VIGIL_LIBFUZZER "Build tests/fuzz as libFuzzer binaries (needs clang and its libFuzzer)" OFF)
+if(VIGIL_LIBFUZZER)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "VIGIL_LIBFUZZER needs clang (e.g. -DCMAKE_CXX_COMPILER=clang++-14), "
+                        "not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  if(VIGIL_SANITIZE)
+    message(FATAL_ERROR "VIGIL_LIBFUZZER brings its own sanitizers (address,undefined): leave VIGIL_SANITIZE empty")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(NLopt REQUIRED)
@@ -29,10 +60,21 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(Threads REQUIRED)
 
-# Warnings for vigil's own targets (generated code is compiled without them).
+# Warnings for vigil's own targets (generated code is compiled without them). They are errors
+# (VIGIL_WERROR, on by default) so that a new warning fails the build that introduced it instead of
+# piling up; a compiler with other warnings than the GCC 12 of Debian 12 can switch it off.
 function(vigil_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
                                            -Wold-style-cast -Wnull-dereference -Wno-missing-field-initializers)
+  if(VIGIL_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+  if(VIGIL_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # GCC 12's -Wmaybe-uninitialized is wrong under sanitizer instrumentation (it flags
+    # std::function inside libstdc++'s <regex> at -O1 -fsanitize=address); GCC's manual warns
+    # that -fsanitize changes which warnings it gives. The normal build still checks it.
+    target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+  endif()
 endfunction()
 
 # Every vigil target includes headers relative to the repository root, e.g. "core/common/stop_condition.h".
