@@ -72,7 +72,7 @@ TEST_P(ExternalAgent, JoinsACentralSetAsAgent2AndVisitsWhereThePlannerSendsIt) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Sets, ExternalAgent, ::testing::Values(false, true),
-                         [](const auto& info) { return info.param ? "Secure" : "Plain"; });
+                         [](const auto& p) { return p.param ? "Secure" : "Plain"; });
 
 }  // namespace
 }  // namespace vigil
