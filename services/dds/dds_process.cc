@@ -20,9 +20,9 @@
 #include "services/io/json_message.h"
 #include "services/io/recording.h"
 #include "services/os/process_log.h"
+#include "services/os/scoped_interrupt.h"
 #include "services/security/participant_files.h"
 #include "services/security/security_check.h"
-#include "services/os/scoped_interrupt.h"
 #include "sim/lockstep.h"
 
 #ifndef VIGIL_BUILD_REVISION
@@ -371,9 +371,7 @@ int RunWorld(const ProcessOptions& o, std::unique_ptr<DdsTransport>* holder) {
             " with the same profile (or use vigil launch)",
         1);
   }
-  tr->With([&](Received& rx) {
-    members.BindAll(rx);
-  });
+  tr->With([&](Received& rx) { members.BindAll(rx); });
 
   const bool free_running = o.rate_hz > 0;
   const std::uint64_t last = spec.Steps();

@@ -4,11 +4,11 @@
 #include "services/dds/endpoints.h"
 
 #include <array>
-#include <cstdio>
-#include <cstdlib>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <mutex>
 #include <stdexcept>
@@ -86,7 +86,8 @@ struct DdsTransport::Impl {
     else if (!why_not.empty())
       reason = why_not;
     if (reason.empty()) return true;
-    if (rx.refused[reason]++ == 0) spdlog::warn("refused a sample {} (the first of its kind)", reason);
+    if (rx.refused[reason]++ == 0)
+      spdlog::warn("refused a sample {} (the first of its kind)", reason);
     return false;
   }
 

@@ -293,8 +293,9 @@ int Launch(const std::vector<std::string>& args) {
     std::cerr << ", " << spec.runtime.faults.size() << " scheduled faults";
   std::cerr << "\nvigil launch: security: " << security.Describe() << "\n";
   if (!security.external_bundle.empty())
-    std::cerr << "vigil launch: " << external << "'s identity and permissions: "
-              << security.external_bundle << " (pass it to your participant)\n";
+    std::cerr << "vigil launch: " << external
+              << "'s identity and permissions: " << security.external_bundle
+              << " (pass it to your participant)\n";
   if (!external.empty())
     std::cerr << "vigil launch: waiting for the external participant " << external << " on domain "
               << domain << "\n";

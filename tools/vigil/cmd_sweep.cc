@@ -8,9 +8,9 @@
 #include <thread>
 
 #include "services/convert/pursuit_convert.h"
+#include "services/os/scoped_interrupt.h"
 #include "sim/pursuit/pursuit_sweep.h"
 #include "tools/common/cli.h"
-#include "services/os/scoped_interrupt.h"
 #include "tools/common/output.h"
 #include "tools/common/progress.h"
 #include "tools/vigil/cmd_sweep.h"

@@ -9,8 +9,8 @@
 
 #include "core/fuel/tour_search.h"
 #include "services/convert/fuel_convert.h"
-#include "tools/common/cli.h"
 #include "services/os/scoped_interrupt.h"
+#include "tools/common/cli.h"
 #include "tools/common/number_format.h"
 #include "tools/common/output.h"
 #include "tools/common/plot.h"

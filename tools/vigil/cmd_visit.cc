@@ -8,8 +8,8 @@
 
 #include "core/visitation/visitation_solver.h"
 #include "services/convert/visitation_convert.h"
-#include "tools/common/cli.h"
 #include "services/os/scoped_interrupt.h"
+#include "tools/common/cli.h"
 #include "tools/common/number_format.h"
 #include "tools/common/output.h"
 #include "tools/common/plot.h"

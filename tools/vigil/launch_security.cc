@@ -32,8 +32,7 @@ LaunchSecurity PrepareSecurity(const sim::MissionSpec& spec, const std::string& 
                                bool insecure, const std::string& out_dir,
                                const std::string& external) {
   LaunchSecurity s;
-  if (insecure && !secure_dir.empty())
-    throw cli::UsageError("--secure and --insecure: choose one");
+  if (insecure && !secure_dir.empty()) throw cli::UsageError("--secure and --insecure: choose one");
   if (insecure) return s;
   s.enabled = true;
   if (!secure_dir.empty()) {

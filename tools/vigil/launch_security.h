@@ -15,8 +15,8 @@ namespace vigil::cmd {
 
 struct LaunchSecurity {
   bool enabled = false;
-  std::string dir;       ///< the security directory in use (empty when off)
-  bool created = false;  ///< made for this run (not --secure)
+  std::string dir;              ///< the security directory in use (empty when off)
+  bool created = false;         ///< made for this run (not --secure)
   std::string external_bundle;  ///< DIR/external/NAME of the --external participant, if any
 
   /// One line for the summary: "DDS Security on (...)" or "OFF (--insecure): ...".

@@ -10,9 +10,9 @@
 #include <sstream>
 
 #include "core/placement/study.h"
+#include "services/os/scoped_interrupt.h"
 #include "sim/placement/placement_study.h"
 #include "tools/common/cli.h"
-#include "services/os/scoped_interrupt.h"
 #include "tools/common/output.h"
 #include "tools/common/progress.h"
 
