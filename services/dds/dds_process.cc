@@ -345,6 +345,14 @@ int RunWorld(const ProcessOptions& o, std::unique_ptr<DdsTransport>* holder) {
         for (const auto& [id, c] : rx.configs)
           if (id < config.run_id) older = id;
         if (!older.empty()) return true;
+        // Another world on the domain whose MissionConfig has not arrived yet (and that has not
+        // left): its run may be older, so do not start before knowing.
+        for (const auto& w : rx.worlds) {
+          if (w == tr->Origin() || rx.gone.count(w)) continue;
+          if (std::none_of(rx.configs.begin(), rx.configs.end(),
+                           [&](const auto& c) { return c.second.origin == w; }))
+            return false;
+        }
         for (const auto& m : sched.Active())
           if (!rx.ready.count(m)) return false;
         return UnmatchedEndpoints(*tr, self, plan, present, spec).empty();

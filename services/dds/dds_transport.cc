@@ -74,6 +74,8 @@ struct DdsTransport::Impl {
   /// participant's permissions allow one partition, its own name: so a sample's source stamp is
   /// checked against the certificate behind it (docs/security.md).
   std::map<std::string, std::string> writer_partition;
+  bool secure = false;                           ///< joined with DDS Security
+  std::set<std::string> unauthenticated_worlds;  ///< discovered "world"s not yet authenticated
 
   /// The source check: the partition of the writer of a sample must be the sample's source
   /// stamp (and the payload must agree with it). A sample that fails is counted and dropped.
@@ -247,9 +249,22 @@ class ParticipantListener : public fdds::DomainParticipantListener {
       fdds::DomainParticipant*,
       eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
     using S = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
-    if (info.status == S::DISCOVERED_PARTICIPANT)
-      spdlog::debug("discovered participant '{}' {}", info.info.m_participantName.to_string(),
+    if (info.status == S::DISCOVERED_PARTICIPANT) {
+      const std::string name = info.info.m_participantName.to_string();
+      spdlog::debug("discovered participant '{}' {}", name,
                     PrefixText(info.info.m_guid.guidPrefix));
+      if (name == "world") {
+        std::lock_guard<std::mutex> lock(impl_->mu);
+        // In a secure set only a world that authenticates counts (another set's world, of
+        // another CA, is discovered here too but will never send us its MissionConfig).
+        const std::string origin = PrefixText(info.info.m_guid.guidPrefix);
+        if (impl_->secure)
+          impl_->unauthenticated_worlds.insert(origin);
+        else
+          impl_->rx.worlds.insert(origin);
+      }
+      impl_->cv.notify_all();
+    }
     if (info.status != S::REMOVED_PARTICIPANT && info.status != S::DROPPED_PARTICIPANT) return;
     {
       std::lock_guard<std::mutex> lock(impl_->mu);
@@ -265,9 +280,12 @@ class ParticipantListener : public fdds::DomainParticipantListener {
       fdds::DomainParticipant*,
       eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override {
     using A = eprosima::fastrtps::rtps::ParticipantAuthenticationInfo;
-    if (info.status == A::AUTHORIZED_PARTICIPANT)
+    if (info.status == A::AUTHORIZED_PARTICIPANT) {
       spdlog::debug("authenticated {}", PrefixText(info.guid.guidPrefix));
-    else
+      std::lock_guard<std::mutex> lock(impl_->mu);
+      if (impl_->unauthenticated_worlds.erase(PrefixText(info.guid.guidPrefix)))
+        impl_->rx.worlds.insert(PrefixText(info.guid.guidPrefix));
+    } else
       spdlog::warn("refused by DDS Security: participant {}", PrefixText(info.guid.guidPrefix));
   }
 #endif
@@ -372,6 +390,7 @@ DdsTransport::DdsTransport(int domain, const std::string& name, const std::strin
   }
   if (participant_id >= 0) qos.wire_protocol().participant_id = participant_id;
   for (const auto& [key, value] : security) qos.properties().properties().emplace_back(key, value);
+  impl_->secure = !security.empty();
   impl_->participant_listener = std::make_unique<ParticipantListener>(impl_.get());
   impl_->participant =
       factory->create_participant(static_cast<fdds::DomainId_t>(domain), qos,

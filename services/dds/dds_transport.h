@@ -39,6 +39,9 @@ struct Received {
   std::map<std::string, std::string> gone;   ///< participants (by origin) that left: why
   std::vector<ControlNote> notes;            ///< vigil/Control samples, in arrival order
   std::map<std::string, RunConfig> configs;  ///< every MissionConfig seen, by run id
+  /// Remote participants named "world" (by origin), from participant discovery: a world waits
+  /// for each one's MissionConfig before it starts, so that the older run on a domain always wins.
+  std::set<std::string> worlds;
   std::uint64_t floor = 0;  ///< samples stamped below this step are stale and not kept
   /// Samples dropped by the source check, by reason (a forged stamp, a payload naming another
   /// participant): counted, never kept.
