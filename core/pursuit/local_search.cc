@@ -111,6 +111,7 @@ PlanResult LocalSearch(const PursuitProblem& problem, const PlanRequest& request
   const Evaluator eval(problem, request.state, interception);
   Rng rng = MakeRng(seed, 0x10ca15ea4c4ULL);
   std::vector<int> options;
+  options.reserve(static_cast<std::size_t>(problem.stationary_count()) + 1);
   for (int i = 0; i < problem.stationary_count(); ++i) options.push_back(i);
   if (problem.FuelModelled()) options.push_back(problem.roads.base());
 
