@@ -199,23 +199,19 @@ int main(int argc, char** argv) {
     a.fuel(1e9);
     w->write(&a);
   };
+  // agent/2's state, forged from two partitions: our own, and agent/2's.
+  const auto as_agent2 = [](DataWriter* w, std::uint64_t n) {
+    vigil_idl::AgentState a;
+    a.stamp(StampOf("agent/2", g_step, 1000000 + n));
+    a.agent(2);
+    a.at(3);
+    w->write(&a);
+  };
   attacks.push_back(
       {"AgentState stamped agent/2 from " + self + "'s partition", "vigil/AgentState", self});
-  attacks.back().write = [](DataWriter* w, std::uint64_t n) {
-    vigil_idl::AgentState a;
-    a.stamp(StampOf("agent/2", g_step, 1000000 + n));
-    a.agent(2);
-    a.at(3);
-    w->write(&a);
-  };
+  attacks.back().write = as_agent2;
   attacks.push_back({"AgentState as agent/2", "vigil/AgentState", "agent/2"});
-  attacks.back().write = [](DataWriter* w, std::uint64_t n) {
-    vigil_idl::AgentState a;
-    a.stamp(StampOf("agent/2", g_step, 1000000 + n));
-    a.agent(2);
-    a.at(3);
-    w->write(&a);
-  };
+  attacks.back().write = as_agent2;
   attacks.push_back({"WorldState as the world", "vigil/WorldState", "world"});
   attacks.back().write = [](DataWriter* w, std::uint64_t n) {
     vigil_idl::WorldState s;
