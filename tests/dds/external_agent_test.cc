@@ -46,9 +46,9 @@ TEST_P(ExternalAgent, JoinsACentralSetAsAgent2AndVisitsWhereThePlannerSendsIt) {
   const auto agent =
       test::RunShell(std::string(VIGIL_BINARY_DIR) +
                      "/tools/external_agent_example/vigil_external_agent --id 2 --domain " +
-                     domain + " --profile " + profile + agent_security);
+                     domain + " --profile " + profile + agent_security + " --timeout 120");
   EXPECT_EQ(agent.exit_code, 0) << agent.err;
-  for (int i = 0; i < 300 && kill(launcher, 0) == 0; ++i)
+  for (int i = 0; i < 600 && kill(launcher, 0) == 0; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   ASSERT_NE(kill(launcher, 0), 0) << "vigil launch did not finish";
   EXPECT_EQ(test::ReadTextFile(dir.File("launch.rc")), "0\n")
@@ -69,6 +69,19 @@ TEST_P(ExternalAgent, JoinsACentralSetAsAgent2AndVisitsWhereThePlannerSendsIt) {
   const auto m = runsum::MetricsOfRecording(rec, spec);
   EXPECT_TRUE(m.AllVisited());
   EXPECT_EQ(m.missed_deadlines, 0u);
+}
+
+// Alone on a domain it gives up after --timeout with a message and exit 1, and leaves cleanly
+// (a participant left to static destructors used to end it with a segmentation fault).
+TEST(ExternalAgentAlone, GivesUpAfterItsTimeoutNamingWhatIsMissing) {
+  const auto agent = test::RunShell(
+      std::string(VIGIL_BINARY_DIR) +
+      "/tools/external_agent_example/vigil_external_agent --id 2 --domain 148 --timeout 1 "
+      "--profile " +
+      test::SourcePath("deploy/profiles/vigil.xml"));
+  EXPECT_EQ(agent.exit_code, 1) << agent.err;
+  EXPECT_NE(agent.err.find("agent/2: no MissionConfig on domain 148 within 1 s"), std::string::npos)
+      << agent.err;
 }
 
 INSTANTIATE_TEST_SUITE_P(Sets, ExternalAgent, ::testing::Values(false, true),

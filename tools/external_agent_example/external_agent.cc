@@ -2,7 +2,9 @@
 // "agent/ID", flies where the planner sends it, and follows the lock-step protocol of
 // docs/protocol.md (version 3). Only the IDL-generated types and Fast DDS are used.
 //   usage: vigil_external_agent --id ID [--domain N] [--profile deploy/profiles/vigil.xml]
-//                               [--security DIR]
+//                               [--security DIR] [--timeout SECONDS]
+// --timeout: how long to wait for the MissionConfig and for every endpoint to match (default 60;
+// a secure set on a loaded machine can take longer than that to authenticate everyone).
 // --security DIR: join a secure set with the files `vigil security init ... --external agent/ID`
 // wrote to DIR (ca_cert.pem, cert.pem, key.pem, governance.p7s, permissions.p7s).
 #include <chrono>
@@ -10,9 +12,12 @@
 #include <condition_variable>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <functional>
+#include <future>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -120,6 +125,7 @@ int main(int argc, char** argv) {
   unsigned id = 0;
   std::string profile = "deploy/profiles/vigil.xml";
   std::string security;
+  double timeout = 60;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--domain"))
       domain = std::atoi(argv[i + 1]);
@@ -129,9 +135,13 @@ int main(int argc, char** argv) {
       profile = argv[i + 1];
     else if (!std::strcmp(argv[i], "--security"))
       security = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--timeout"))
+      timeout = std::atof(argv[i + 1]);
   }
-  if (id == 0) {
-    std::fprintf(stderr, "usage: vigil_external_agent --id ID [--domain N] [--profile FILE]\n");
+  if (id == 0 || !(timeout > 0)) {
+    std::fprintf(stderr,
+                 "usage: vigil_external_agent --id ID [--domain N] [--profile FILE] "
+                 "[--security DIR] [--timeout SECONDS > 0]\n");
     return 2;
   }
   std::signal(SIGINT, OnSignal);
@@ -169,207 +179,247 @@ int main(int argc, char** argv) {
                  security.empty() ? "" : " (DDS Security refused the files in --security)");
     return 1;
   }
-  // Protocol 3: our writers publish in the partition named like us (readers check every sample's
-  // source stamp against it; in a secure set our permissions allow only that partition); we read
-  // every partition.
-  PublisherQos pub_qos = PUBLISHER_QOS_DEFAULT;
-  pub_qos.partition().push_back(me.c_str());
-  Publisher* pub = part->create_publisher(pub_qos);
-  SubscriberQos sub_qos = SUBSCRIBER_QOS_DEFAULT;
-  sub_qos.partition().push_back("*");
-  Subscriber* sub = part->create_subscriber(sub_qos);
-  if (pub == nullptr || sub == nullptr) return 1;
-  auto topic = [&](const char* name, TopicDataType* t) {
-    TypeSupport ts(t);
-    ts.register_type(part);
-    return part->create_topic(name, ts.get_type_name(), TOPIC_QOS_DEFAULT);
-  };
-  Topic* t_config = topic("vigil/MissionConfig", new vigil_idl::MissionConfigPubSubType());
-  Topic* t_clock = topic("vigil/Clock", new vigil_idl::ClockPubSubType());
-  Topic* t_done = topic("vigil/StepDone", new vigil_idl::StepDonePubSubType());
-  Topic* t_state = topic("vigil/AgentState", new vigil_idl::AgentStatePubSubType());
-  Topic* t_cmd = topic("vigil/AgentCommand", new vigil_idl::AgentCommandPubSubType());
-  Topic* t_query = topic("vigil/SensorQuery", new vigil_idl::SensorQueryPubSubType());
+  // Everything after the participant exists runs in `run`, so that every way out of it (an error
+  // included) deletes the participant before exit: leaving it to static destructors crashes.
+  std::unique_ptr<DataReaderListener> l_config, l_clock, l_cmd;
+  auto run = [&]() -> int {
+    // Protocol 3: our writers publish in the partition named like us (readers check every sample's
+    // source stamp against it; in a secure set our permissions allow only that partition); we read
+    // every partition.
+    PublisherQos pub_qos = PUBLISHER_QOS_DEFAULT;
+    pub_qos.partition().push_back(me.c_str());
+    Publisher* pub = part->create_publisher(pub_qos);
+    SubscriberQos sub_qos = SUBSCRIBER_QOS_DEFAULT;
+    sub_qos.partition().push_back("*");
+    Subscriber* sub = part->create_subscriber(sub_qos);
+    if (pub == nullptr || sub == nullptr) return 1;
+    auto topic = [&](const char* name, TopicDataType* t) {
+      TypeSupport ts(t);
+      ts.register_type(part);
+      return part->create_topic(name, ts.get_type_name(), TOPIC_QOS_DEFAULT);
+    };
+    Topic* t_config = topic("vigil/MissionConfig", new vigil_idl::MissionConfigPubSubType());
+    Topic* t_clock = topic("vigil/Clock", new vigil_idl::ClockPubSubType());
+    Topic* t_done = topic("vigil/StepDone", new vigil_idl::StepDonePubSubType());
+    Topic* t_state = topic("vigil/AgentState", new vigil_idl::AgentStatePubSubType());
+    Topic* t_cmd = topic("vigil/AgentCommand", new vigil_idl::AgentCommandPubSubType());
+    Topic* t_query = topic("vigil/SensorQuery", new vigil_idl::SensorQueryPubSubType());
 
-  Inbox in;
-  auto* l_config =
-      MakeListener<vigil_idl::MissionConfig>(&in, [](Inbox& b, const vigil_idl::MissionConfig& c) {
-        if (!b.has_config) b.config = c, b.has_config = true;
-      });
-  auto* l_clock = MakeListener<vigil_idl::Clock>(
-      &in, [](Inbox& b, const vigil_idl::Clock& c) { b.clocks[c.step()] = c; });
-  auto* l_cmd =
-      MakeListener<vigil_idl::AgentCommand>(&in, [](Inbox& b, const vigil_idl::AgentCommand& c) {
-        b.commands[c.stamp().step()].push_back(c);
-      });
-  DataReader* r_config =
-      sub->create_datareader_with_profile(t_config, "vigil_config_reader", l_config);
-  if (!Wait(in, 30, [&] { return in.has_config; })) {
-    std::fprintf(stderr, "%s: no MissionConfig on domain %d (is the world running?)\n", me.c_str(),
-                 domain);
-    return 1;
-  }
-  vigil_idl::MissionConfig cfg;
-  {
-    std::lock_guard<std::mutex> lock(in.mu);
-    cfg = in.config;
-  }
-  if (cfg.protocol_version() != 3) {
-    std::fprintf(stderr, "%s: the world speaks protocol %u; this example speaks 3\n", me.c_str(),
-                 cfg.protocol_version());
-    return 2;
-  }
-  const vigil_idl::MobileConfig* mine = nullptr;
-  for (const auto& m : cfg.mobile())
-    if (m.id() == id) mine = &m;
-  if (mine == nullptr || cfg.variant() != "central") {
-    std::fprintf(stderr, "%s: the run has no mobile agent %u or is not central\n", me.c_str(), id);
-    return 2;
-  }
-  std::map<int, std::pair<double, double>> node;  // id -> position; 0 = base
-  node[0] = {cfg.base_x(), cfg.base_y()};
-  for (const auto& s : cfg.stationary()) node[static_cast<int>(s.id())] = {s.x(), s.y()};
-  int sensors = 0;
-  for (const auto& p : cfg.participants()) sensors += p.rfind("sensor/", 0) == 0;
-
-  DataReader* r_clock = sub->create_datareader_with_profile(t_clock, "vigil_reader", l_clock);
-  DataReader* r_cmd = sub->create_datareader_with_profile(t_cmd, "vigil_reader", l_cmd);
-  DataWriter* w_state = pub->create_datawriter_with_profile(t_state, "vigil_writer");
-  DataWriter* w_query = pub->create_datawriter_with_profile(t_query, "vigil_writer");
-  DataWriter* w_done = pub->create_datawriter_with_profile(t_done, "vigil_writer");
-  // Matching: world + planner + logger read AgentState; sensors + logger read SensorQuery.
-  // Polled without the inbox lock: Fast DDS calls our listeners (which take that lock) with its
-  // own locks held, so calling a status getter under the inbox lock can deadlock.
-  const bool matched = Poll(30, [&] {
-    return Matched(w_state) >= 3 && Matched(w_query) >= sensors + 1 && Matched(w_done) >= 2 &&
-           Matched(r_clock) >= 1 && Matched(r_cmd) >= 1;
-  });
-  if (!matched) {
-    std::fprintf(stderr, "%s: endpoints did not match within 30 s\n", me.c_str());
-    return 1;
-  }
-  std::uint64_t seq = 0;
-  auto stamp = [&](vigil_idl::Stamp& s, std::uint64_t step) {
-    s.step(step), s.time(static_cast<double>(step) * cfg.step()), s.source(me), s.seq(seq++);
-    s.wall_ns(std::chrono::duration_cast<std::chrono::nanoseconds>(
-                  std::chrono::system_clock::now().time_since_epoch())
-                  .count());
-  };
-  {
-    // Announce ready, and repeat it until Clock{0} comes: the world's reader may match our writer
-    // after our writer matched it, and a volatile reader drops what was sent before that.
-    vigil_idl::StepDone ready;
-    stamp(ready.stamp(), kReady);
-    seq = 0;  // the ready announcement is not part of the run
-    ready.participant(me), ready.step(kReady);
-    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-    do w_done->write(&ready);
-    while (!Wait(in, 0.25, [&] { return in.clocks.count(0) > 0; }) && !g_stop &&
-           std::chrono::steady_clock::now() < until);
-  }
-
-  // The agent: straight lines at constant speed, fuel burnt in flight and while waiting away from
-  // the base, refuelled at the base.
-  vigil_idl::AgentState s;
-  s.agent(id), s.at(mine->start_node()), s.destination(-1), s.needs_command(true);
-  s.x(node[mine->start_node()].first), s.y(node[mine->start_node()].second);
-  s.fuel(mine->fuel_capacity() > 0 ? mine->initial_fuel() : 0.0);
-  const double dt = cfg.step();
-  auto burn = [&](double t) {
-    if (mine->fuel_capacity() <= 0) return;
-    s.fuel(s.fuel() - t * mine->consumption_rate());
-    s.fuel_used(s.fuel_used() + t * mine->consumption_rate());
-  };
-  bool lost_world = false;
-  for (std::uint64_t k = 0;; ++k) {
-    vigil_idl::Clock clock;
-    if (!Wait(in, 60, [&] { return in.clocks.count(k) > 0; })) {
-      if (g_stop) break;
-      std::fprintf(stderr, "%s: no Clock for step %llu within 60 s (did the world stop?)\n",
-                   me.c_str(), static_cast<unsigned long long>(k));
-      lost_world = true;
-      break;
+    Inbox in;
+    l_config.reset(MakeListener<vigil_idl::MissionConfig>(
+        &in, [](Inbox& b, const vigil_idl::MissionConfig& c) {
+          if (!b.has_config) b.config = c, b.has_config = true;
+        }));
+    l_clock.reset(MakeListener<vigil_idl::Clock>(
+        &in, [](Inbox& b, const vigil_idl::Clock& c) { b.clocks[c.step()] = c; }));
+    l_cmd.reset(
+        MakeListener<vigil_idl::AgentCommand>(&in, [](Inbox& b, const vigil_idl::AgentCommand& c) {
+          b.commands[c.stamp().step()].push_back(c);
+        }));
+    DataReader* r_config =
+        sub->create_datareader_with_profile(t_config, "vigil_config_reader", l_config.get());
+    if (!Wait(in, timeout, [&] { return in.has_config; })) {
+      std::fprintf(stderr,
+                   "%s: no MissionConfig on domain %d within %g s (is the world running?)\n",
+                   me.c_str(), domain, timeout);
+      return 1;
     }
-    std::vector<vigil_idl::AgentCommand> cmds;
+    vigil_idl::MissionConfig cfg;
     {
       std::lock_guard<std::mutex> lock(in.mu);
-      clock = in.clocks[k];
+      cfg = in.config;
     }
-    if (k > 0 && !clock.free_running()) {
-      const auto want =
-          clock.expected().size() > kAgentCommandTopic ? clock.expected()[kAgentCommandTopic] : 0u;
-      Wait(in, 30, [&] { return in.commands[k - 1].size() >= want; });
+    if (cfg.protocol_version() != 3) {
+      std::fprintf(stderr, "%s: the world speaks protocol %u; this example speaks 3\n", me.c_str(),
+                   cfg.protocol_version());
+      return 2;
     }
+    const vigil_idl::MobileConfig* mine = nullptr;
+    for (const auto& m : cfg.mobile())
+      if (m.id() == id) mine = &m;
+    if (mine == nullptr || cfg.variant() != "central") {
+      std::fprintf(stderr, "%s: the run has no mobile agent %u or is not central\n", me.c_str(),
+                   id);
+      return 2;
+    }
+    std::map<int, std::pair<double, double>> node;  // id -> position; 0 = base
+    node[0] = {cfg.base_x(), cfg.base_y()};
+    for (const auto& s : cfg.stationary()) node[static_cast<int>(s.id())] = {s.x(), s.y()};
+    int sensors = 0;
+    for (const auto& p : cfg.participants()) sensors += p.rfind("sensor/", 0) == 0;
+
+    DataReader* r_clock =
+        sub->create_datareader_with_profile(t_clock, "vigil_reader", l_clock.get());
+    DataReader* r_cmd = sub->create_datareader_with_profile(t_cmd, "vigil_reader", l_cmd.get());
+    DataWriter* w_state = pub->create_datawriter_with_profile(t_state, "vigil_writer");
+    DataWriter* w_query = pub->create_datawriter_with_profile(t_query, "vigil_writer");
+    DataWriter* w_done = pub->create_datawriter_with_profile(t_done, "vigil_writer");
+    // Matching: world + planner + logger read AgentState; sensors + logger read SensorQuery.
+    // Polled without the inbox lock: Fast DDS calls our listeners (which take that lock) with its
+    // own locks held, so calling a status getter under the inbox lock can deadlock.
+    // Matched so far against what is needed, one entry per endpoint.
+    const auto matching = [&] {
+      return std::vector<std::pair<int, int>>{{Matched(w_state), 3},
+                                              {Matched(w_query), sensors + 1},
+                                              {Matched(w_done), 2},
+                                              {Matched(r_clock), 1},
+                                              {Matched(r_cmd), 1}};
+    };
+    const bool matched = Poll(timeout, [&] {
+      for (const auto& [have, need] : matching())
+        if (have < need) return false;
+      return true;
+    });
+    if (!matched) {
+      const char* names[] = {"AgentState readers", "SensorQuery readers", "StepDone readers",
+                             "Clock writers", "AgentCommand writers"};
+      std::string missing;
+      const auto now = matching();
+      for (std::size_t i = 0; i < now.size(); ++i)
+        if (now[i].first < now[i].second)
+          missing += std::string(missing.empty() ? "" : ", ") + names[i] + " " +
+                     std::to_string(now[i].first) + "/" + std::to_string(now[i].second);
+      std::fprintf(stderr, "%s: endpoints did not match within %g s (matched/needed: %s)\n",
+                   me.c_str(), timeout, missing.c_str());
+      return 1;
+    }
+    std::uint64_t seq = 0;
+    auto stamp = [&](vigil_idl::Stamp& s, std::uint64_t step) {
+      s.step(step), s.time(static_cast<double>(step) * cfg.step()), s.source(me), s.seq(seq++);
+      s.wall_ns(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                    std::chrono::system_clock::now().time_since_epoch())
+                    .count());
+    };
     {
-      std::lock_guard<std::mutex> lock(in.mu);
-      cmds = in.commands[k - (k > 0)];
-      if (k > 0) in.commands.erase(k - 1);
-      in.clocks.erase(k);
+      // Announce ready, and repeat it until Clock{0} comes: the world's reader may match our writer
+      // after our writer matched it, and a volatile reader drops what was sent before that.
+      vigil_idl::StepDone ready;
+      stamp(ready.stamp(), kReady);
+      seq = 0;  // the ready announcement is not part of the run
+      ready.participant(me), ready.step(kReady);
+      const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+      do w_done->write(&ready);
+      while (!Wait(in, 0.25, [&] { return in.clocks.count(0) > 0; }) && !g_stop &&
+             std::chrono::steady_clock::now() < until);
     }
-    std::uint32_t published[kTopics] = {0};
-    if (!clock.final()) {
-      bool reached = false;
-      if (k > 0) {  // move from (k-1)dt to k dt
-        const double t0 = static_cast<double>(k - 1) * dt;
-        if (s.destination() < 0 || s.out_of_fuel()) {
-          if (s.at() != 0 && !s.out_of_fuel()) burn(dt);
-        } else {
-          const auto [tx, ty] = node[s.destination()];
-          const double rem = std::hypot(tx - s.x(), ty - s.y());
-          const double fly = std::min(dt, rem / mine->speed());
-          s.at(-1);
-          s.distance(s.distance() + fly * mine->speed());
-          burn(fly);
-          if (fly * mine->speed() < rem) {
-            s.x(s.x() + (tx - s.x()) * fly * mine->speed() / rem),
-                s.y(s.y() + (ty - s.y()) * fly * mine->speed() / rem);
+
+    // The agent: straight lines at constant speed, fuel burnt in flight and while waiting away from
+    // the base, refuelled at the base.
+    vigil_idl::AgentState s;
+    s.agent(id), s.at(mine->start_node()), s.destination(-1), s.needs_command(true);
+    s.x(node[mine->start_node()].first), s.y(node[mine->start_node()].second);
+    s.fuel(mine->fuel_capacity() > 0 ? mine->initial_fuel() : 0.0);
+    const double dt = cfg.step();
+    auto burn = [&](double t) {
+      if (mine->fuel_capacity() <= 0) return;
+      s.fuel(s.fuel() - t * mine->consumption_rate());
+      s.fuel_used(s.fuel_used() + t * mine->consumption_rate());
+    };
+    bool lost_world = false;
+    for (std::uint64_t k = 0;; ++k) {
+      vigil_idl::Clock clock;
+      if (!Wait(in, 60, [&] { return in.clocks.count(k) > 0; })) {
+        if (g_stop) break;
+        std::fprintf(stderr, "%s: no Clock for step %llu within 60 s (did the world stop?)\n",
+                     me.c_str(), static_cast<unsigned long long>(k));
+        lost_world = true;
+        break;
+      }
+      std::vector<vigil_idl::AgentCommand> cmds;
+      {
+        std::lock_guard<std::mutex> lock(in.mu);
+        clock = in.clocks[k];
+      }
+      if (k > 0 && !clock.free_running()) {
+        const auto want = clock.expected().size() > kAgentCommandTopic
+                              ? clock.expected()[kAgentCommandTopic]
+                              : 0u;
+        Wait(in, 30, [&] { return in.commands[k - 1].size() >= want; });
+      }
+      {
+        std::lock_guard<std::mutex> lock(in.mu);
+        cmds = in.commands[k - (k > 0)];
+        if (k > 0) in.commands.erase(k - 1);
+        in.clocks.erase(k);
+      }
+      std::uint32_t published[kTopics] = {0};
+      if (!clock.final()) {
+        bool reached = false;
+        if (k > 0) {  // move from (k-1)dt to k dt
+          const double t0 = static_cast<double>(k - 1) * dt;
+          if (s.destination() < 0 || s.out_of_fuel()) {
+            if (s.at() != 0 && !s.out_of_fuel()) burn(dt);
           } else {
-            s.x(tx), s.y(ty), s.at(s.destination()), s.destination(-1), s.arrival_time(t0 + fly);
-            if (s.at() == 0) {
-              if (mine->fuel_capacity() > 0) s.fuel(mine->fuel_capacity());
-              s.refuels(s.refuels() + 1);
+            const auto [tx, ty] = node[s.destination()];
+            const double rem = std::hypot(tx - s.x(), ty - s.y());
+            const double fly = std::min(dt, rem / mine->speed());
+            s.at(-1);
+            s.distance(s.distance() + fly * mine->speed());
+            burn(fly);
+            if (fly * mine->speed() < rem) {
+              s.x(s.x() + (tx - s.x()) * fly * mine->speed() / rem),
+                  s.y(s.y() + (ty - s.y()) * fly * mine->speed() / rem);
             } else {
-              burn(dt - fly);
-              reached = true;
+              s.x(tx), s.y(ty), s.at(s.destination()), s.destination(-1), s.arrival_time(t0 + fly);
+              if (s.at() == 0) {
+                if (mine->fuel_capacity() > 0) s.fuel(mine->fuel_capacity());
+                s.refuels(s.refuels() + 1);
+              } else {
+                burn(dt - fly);
+                reached = true;
+              }
             }
           }
         }
-      }
-      for (const auto& c : cmds)
-        if (c.agent() == id) {
-          s.destination(c.destination());
-          const auto now = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                               std::chrono::system_clock::now().time_since_epoch())
-                               .count();
-          s.command_latency_ns(now - c.sent_wall_ns());
+        for (const auto& c : cmds)
+          if (c.agent() == id) {
+            s.destination(c.destination());
+            const auto now = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                 std::chrono::system_clock::now().time_since_epoch())
+                                 .count();
+            s.command_latency_ns(now - c.sent_wall_ns());
+          }
+        if (s.destination() == s.at()) s.destination(-1);
+        s.needs_command(s.at() >= 0 && s.destination() < 0);
+        if (reached) {
+          vigil_idl::SensorQuery q;
+          stamp(q.stamp(), k);
+          q.agent(id), q.stationary(static_cast<unsigned>(s.at())), q.time(s.arrival_time());
+          w_query->write(&q);
+          ++published[kSensorQueryTopic];
         }
-      if (s.destination() == s.at()) s.destination(-1);
-      s.needs_command(s.at() >= 0 && s.destination() < 0);
-      if (reached) {
-        vigil_idl::SensorQuery q;
-        stamp(q.stamp(), k);
-        q.agent(id), q.stationary(static_cast<unsigned>(s.at())), q.time(s.arrival_time());
-        w_query->write(&q);
-        ++published[kSensorQueryTopic];
+        stamp(s.stamp(), k);
+        w_state->write(&s);
+        ++published[kAgentStateTopic];
       }
-      stamp(s.stamp(), k);
-      w_state->write(&s);
-      ++published[kAgentStateTopic];
+      vigil_idl::StepDone done;
+      stamp(done.stamp(), k);
+      ++published[kStepDoneTopic];
+      done.participant(me), done.step(k),
+          done.published(std::vector<std::uint32_t>(published, published + kTopics));
+      w_done->write(&done);
+      if (clock.final()) break;
     }
-    vigil_idl::StepDone done;
-    stamp(done.stamp(), k);
-    ++published[kStepDoneTopic];
-    done.participant(me), done.step(k),
-        done.published(std::vector<std::uint32_t>(published, published + kTopics));
-    w_done->write(&done);
-    if (clock.final()) break;
+    w_done->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5, 0));
+    (void)r_config;
+    return g_stop ? 130 : lost_world ? 1 : 0;
+  };
+  const int rc = run();
+  // Teardown, bounded: Fast DDS 2.9.1 can deadlock deleting a secure participant while peers go
+  // away at the same moment (SecurityManager::remove_participant against remove_writer); then
+  // exit without it: the set already has everything this agent sent.
+  std::promise<void> gone;
+  auto left = gone.get_future();
+  std::thread([&] {
+    part->delete_contained_entities();
+    factory->delete_participant(part);
+    gone.set_value();
+  }).detach();
+  if (left.wait_for(std::chrono::seconds(5)) != std::future_status::ready) {
+    std::fprintf(stderr, "%s: the participant did not leave within 5 s; exiting without it\n",
+                 me.c_str());
+    std::fflush(stderr);
+    std::_Exit(rc);
   }
-  w_done->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5, 0));
-  part->delete_contained_entities();
-  factory->delete_participant(part);
-  delete l_config;
-  delete l_clock;
-  delete l_cmd;
-  (void)r_config;
-  return g_stop ? 130 : lost_world ? 1 : 0;
+  return rc;
 }
