@@ -9,3 +9,4 @@ foreach(role world sensor agent planner logger)
 endforeach()
 # The Fast DDS profile next to the executables, so `vigil launch` finds it from any directory.
 configure_file("${VIGIL_SOURCE_ROOT}/deploy/profiles/vigil.xml" "${CMAKE_CURRENT_BINARY_DIR}/vigil.xml" COPYONLY)
+configure_file("${VIGIL_SOURCE_ROOT}/deploy/profiles/vigil-hosts.xml" "${CMAKE_CURRENT_BINARY_DIR}/vigil-hosts.xml" COPYONLY)

@@ -155,7 +155,7 @@ int OpenTransport(const ProcessOptions& o, const std::string& self,
   }
   try {
     *tr = std::make_unique<DdsTransport>(o.domain, self, o.profile, o.lease, o.participant_id,
-                                         security);
+                                         security, o.peers);
   } catch (const std::invalid_argument& e) {
     return Fail(e.what(), 2);
   } catch (const std::exception& e) {

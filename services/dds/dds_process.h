@@ -40,6 +40,8 @@ struct ProcessOptions {
   /// A secure set's security directory (vigil security init); empty: plain DDS. The process
   /// checks its files (exit 2 naming the file and the reason) and joins with DDS Security.
   std::string security_dir;
+  /// IPv4 addresses of the set's hosts (unicast discovery across hosts, docs/hosts.md).
+  std::vector<std::string> peers;
   // world only
   std::string scenario;
   std::string variant;              ///< overrides the scenario's runtime.variant when set

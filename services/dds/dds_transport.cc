@@ -15,6 +15,7 @@
 #include <thread>
 
 #include <fastdds/rtps/common/InstanceHandle.h>
+#include <fastrtps/utils/IPLocator.h>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
@@ -363,7 +364,8 @@ struct WriteVisitor {
 }  // namespace
 
 DdsTransport::DdsTransport(int domain, const std::string& name, const std::string& profile_file,
-                           double lease_seconds, int participant_id, const Properties& security)
+                           double lease_seconds, int participant_id, const Properties& security,
+                           const std::vector<std::string>& initial_peers)
     : impl_(std::make_unique<Impl>()), name_(name) {
   impl_->self = name;
   if (domain < 0 || domain > 232)
@@ -389,6 +391,13 @@ DdsTransport::DdsTransport(int domain, const std::string& name, const std::strin
         static_cast<std::int32_t>(ns / 1000000000), static_cast<std::uint32_t>(ns % 1000000000));
   }
   if (participant_id >= 0) qos.wire_protocol().participant_id = participant_id;
+  for (const auto& peer : initial_peers) {
+    eprosima::fastrtps::rtps::Locator_t at;  // port 0: the well-known ports of every id
+    if (!eprosima::fastrtps::rtps::IPLocator::setIPv4(at, peer))
+      throw std::invalid_argument("initial peer '" + peer + "' is no IPv4 address");
+    at.kind = LOCATOR_KIND_UDPv4;
+    qos.wire_protocol().builtin.initialPeersList.push_back(at);
+  }
   for (const auto& [key, value] : security) qos.properties().properties().emplace_back(key, value);
   impl_->secure = !security.empty();
   impl_->participant_listener = std::make_unique<ParticipantListener>(impl_.get());

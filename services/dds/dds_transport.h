@@ -60,10 +60,13 @@ class DdsTransport {
   /// `security`: the DDS Security participant properties (dds.sec.*) of a secure set, empty for
   /// a plain one. Every writer publishes in the partition `name`; readers take every partition
   /// and drop a sample whose source stamp is not its writer's partition (Received::refused).
+  /// `initial_peers`: IPv4 addresses of the hosts of a set spread over several hosts (unicast
+  /// discovery, docs/hosts.md), added to the profile's initial peers; every participant id of
+  /// each address up to the profile's maxInitialPeersRange is tried.
   using Properties = std::vector<std::pair<std::string, std::string>>;
   DdsTransport(int domain, const std::string& name, const std::string& profile_file,
-               double lease_seconds = 0.0, int participant_id = -1,
-               const Properties& security = {});
+               double lease_seconds = 0.0, int participant_id = -1, const Properties& security = {},
+               const std::vector<std::string>& initial_peers = {});
   ~DdsTransport();
   DdsTransport(const DdsTransport&) = delete;
   DdsTransport& operator=(const DdsTransport&) = delete;

@@ -54,7 +54,8 @@ std::vector<security::AccessGrant> AccessGrants(const sim::MissionSpec& spec) {
     }
     grants.push_back(std::move(g));
   }
-  grants.push_back({kLauncher, {kControlTopic}, {TopicPath(sim::Topic::kClock)}});
+  // A launcher of part of a set (--only, without the world) learns the run's id from its config.
+  grants.push_back({kLauncher, {kControlTopic}, {TopicPath(sim::Topic::kClock), kConfigTopic}});
   security::AccessGrant observer{kObserver, {}, {kConfigTopic, kControlTopic}};
   for (int i = 0; i < sim::kTopicCount; ++i)
     observer.subscribe.push_back(TopicPath(static_cast<sim::Topic>(i)));

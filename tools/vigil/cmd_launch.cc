@@ -35,105 +35,18 @@
 #include "tools/common/output.h"
 #include "tools/common/run_summary.h"
 #include "tools/vigil/command.h"
+#include "tools/vigil/launch_process.h"
 #include "tools/vigil/launch_security.h"
 #include "tools/vigil/shm_cleanup.h"
 
 namespace vigil::cmd {
 namespace {
 
-std::string ExeDir() {
-  std::error_code ec;
-  const auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
-  return ec ? "." : p.parent_path().string();
-}
-
-struct Child {
-  std::string name;
-  sim::Role role = sim::Role::kWorld;
-  std::vector<std::string> argv;
-  pid_t pid = -1;
-  bool running = false;
-  int status = 0;  // waitpid status once exited
-  std::string log;
-  bool expected_exit = false;  // killed by a scheduled crash, or dropped by the world
-  int restarts = 0;
-  bool stopped = false;             // SIGSTOPped by a pause fault
-  std::int64_t killed_wall_ns = 0;  // when a scheduled crash's SIGKILL was sent
-  std::chrono::steady_clock::time_point resume_at{};
-};
-
-std::string CommandLine(const std::vector<std::string>& argv) {
-  std::string s;
-  for (const auto& a : argv) s += (s.empty() ? "" : " ") + a;
-  return s;
-}
-
-std::string LastLine(const std::string& path) {
-  std::ifstream in(path);
-  std::string line, last;
-  while (std::getline(in, line))
-    if (!line.empty()) last = line;
-  if (!last.empty()) return last;
-  // A process that could not even write its log: say so, and whether the disk is full.
-  struct statvfs fs {};
-  const std::string dir = std::filesystem::path(path).parent_path().string();
-  const bool full = ::statvfs(dir.c_str(), &fs) == 0 && fs.f_bavail == 0;
-  return full ? "(its log is empty: the file system holding " + dir + " is full)"
-              : "(its log is empty)";
-}
-
-std::string Describe(const Child& c) {
-  if (WIFSIGNALED(c.status)) return "killed by signal " + std::to_string(WTERMSIG(c.status));
-  return "exit code " + std::to_string(WEXITSTATUS(c.status));
-}
-
-void Spawn(Child& c, bool append_log = false) {
-  const pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error("fork failed");
-  if (pid == 0) {
-    setpgid(0, 0);  // the terminal's Ctrl-C reaches `vigil launch` only; it stops the set in order
-    const int fd =
-        ::open(c.log.c_str(), O_WRONLY | O_CREAT | (append_log ? O_APPEND : O_TRUNC), 0644);
-    if (fd >= 0) dup2(fd, 1), dup2(fd, 2);
-    // Fast DDS reads the permissions' validity (UTC) as local time: the processes run in UTC.
-    setenv("TZ", "UTC", 1);
-    std::vector<char*> argv;
-    for (auto& a : c.argv) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execv(argv[0], argv.data());
-    std::fprintf(stderr,
-                 "cannot execute %s: %s (build the process executables: bash deploy/build.sh)\n",
-                 argv[0], std::strerror(errno));
-    _exit(127);
-  }
-  c.pid = pid;
-  c.running = true;
-  c.expected_exit = false;
-  c.stopped = false;
-}
-
-// The command line of a process that takes up its place in a running set.
-std::vector<std::string> RejoinArgv(const Child& c) {
-  auto argv = c.argv;
-  if (c.role == sim::Role::kLogger) argv.insert(argv.end(), {"--resume", "1"});
-  if (c.role == sim::Role::kAgent || c.role == sim::Role::kSensor)
-    argv.insert(argv.end(), {"--join", "1"});
-  return argv;
-}
-
-std::string NewRunId() {
-  char host[64] = {0};
-  gethostname(host, sizeof host - 1);
-  std::string ns = std::to_string(sim::WallNanos());
-  ns.insert(0, ns.size() < 19 ? 19 - ns.size() : 0, '0');
-  return ns + "-" + host + "-" + std::to_string(getpid());
-}
-
 int Launch(const std::vector<std::string>& args) {
   cli::ArgParser p("vigil launch",
                    "run a mission as a DDS process set (one process per participant)");
   std::string scenario, variant, out_dir = "out/launch", profile, json_path, external, faults;
-  std::string log_level = "info", secure_dir;
+  std::string log_level = "info", secure_dir, only, discovery_server, peers_text;
   bool insecure = false;
   int domain = 17, respawn = 0;
   double rate = 0, mission_time = 0, discovery_timeout = 30;
@@ -168,7 +81,22 @@ int Launch(const std::vector<std::string>& args) {
            &secure_dir);
   p.Switch("insecure", "run without DDS Security (anyone on the domain can read and forge)",
            &insecure);
+  p.Option("only",
+           "start only these participants or roles, comma-separated (e.g. world,planner,logger or "
+           "sensor): the part of the set on this host; the rest runs elsewhere (docs/hosts.md)",
+           &only);
+  p.Option("discovery-server",
+           "ADDRESS:PORT[;ADDRESS:PORT] of Fast DDS discovery servers (fast-discovery-server) that "
+           "every process of this host uses instead of its initial peers (docs/hosts.md)",
+           &discovery_server);
+  p.Option("peers",
+           "IPv4 addresses of every host of the set, comma-separated: unicast discovery across "
+           "hosts (what a secure set uses; docs/hosts.md)",
+           &peers_text);
   p.Parse(args);
+  const std::vector<std::string> peers = ParsePeers(peers_text);
+  if (!peers.empty() && !discovery_server.empty())
+    throw cli::UsageError("--peers and --discovery-server: choose one way of discovery");
   if (domain < 0 || domain > 232) throw cli::UsageError("--domain: expected 0..232");
   if (respawn < 0) throw cli::UsageError("--respawn: expected a count >= 0");
   if (!(rate >= 0.0) || !std::isfinite(rate))
@@ -188,25 +116,40 @@ int Launch(const std::vector<std::string>& args) {
   runsum::MakeDirs(out_dir + "/logs");
   const std::string vrec = out_dir + "/run.vrec";
   std::filesystem::remove(vrec);
-  const std::string run_id = NewRunId();
+  // A host without the world learns the run's id from its MissionConfig (for vigil/Control).
+  std::string run_id = NewRunId();
   if (!external.empty()) {
     const auto plan = sim::PlanProcesses(spec);
     if (std::none_of(plan.begin(), plan.end(), [&](const auto& q) { return q.name == external; }))
       throw cli::UsageError("--external: this run has no participant named '" + external + "'");
   }
+  const auto here = SelectParticipants(sim::PlanProcesses(spec), only);
+  if (external == "world") throw cli::UsageError("--external: the world runs in vigil launch");
+  const bool world_here = here.front().role == sim::Role::kWorld;
+  if (!world_here) run_id.clear();
+  const bool logger_here = here.back().role == sim::Role::kLogger;
+  if (!only.empty() && secure_dir.empty() && !insecure)
+    throw cli::UsageError(
+        "--only: the hosts of one set need one PKI: create it once with `vigil security init`, "
+        "copy it to every host and pass --secure DIR (or run --insecure)");
+  if (!discovery_server.empty()) {
+    // Fast DDS turns every participant created with simple discovery into a client of these
+    // servers; the children inherit it.
+    setenv("ROS_DISCOVERY_SERVER", discovery_server.c_str(), 1);
+  }
   const LaunchSecurity security = PrepareSecurity(spec, secure_dir, insecure, out_dir, external);
   // A pause shorter than the step timeout is survived: nobody may drop a silent process sooner.
   const std::string lease = PrintNumber(spec.runtime.step_timeout + 2);
 
-  std::vector<Child> children;
+  std::vector<LaunchChild> children;
   std::set<std::string> late;  // absent until a "start" fault
   for (const auto& f : spec.runtime.faults)
     if (f.kind == sim::FaultKind::kStart) late.insert(f.participant);
-  for (const auto& proc : sim::PlanProcesses(spec)) {
+  for (const auto& proc : here) {
     if (proc.name == external) {
       continue;
     }
-    Child c;
+    LaunchChild c;
     c.name = proc.name;
     c.role = proc.role;
     c.argv = {bin + "/vigil-" + sim::RoleName(proc.role),
@@ -216,13 +159,14 @@ int Launch(const std::vector<std::string>& args) {
               profile,
               "--discovery-timeout",
               std::to_string(discovery_timeout),
-              "--run-id",
-              run_id,
               "--lease",
               lease,
               "--log-level",
               log_level};
+    // Members follow this launcher's world; on a host without it, the oldest run on the domain.
+    if (world_here) c.argv.insert(c.argv.end(), {"--run-id", run_id});
     if (security.enabled) c.argv.insert(c.argv.end(), {"--security", security.dir});
+    if (!peers.empty()) c.argv.insert(c.argv.end(), {"--peers", peers_text});
     std::string ids;
     for (auto id : proc.ids) ids += (ids.empty() ? "" : ",") + std::to_string(id);
     switch (proc.role) {
@@ -265,9 +209,10 @@ int Launch(const std::vector<std::string>& args) {
   std::unique_ptr<ddsbus::DdsTransport> bus;
   try {
     bus = std::make_unique<ddsbus::DdsTransport>(domain, ddsbus::kLauncher, profile, 0.0, -1,
-                                                 security.PropertiesOf(ddsbus::kLauncher));
+                                                 security.PropertiesOf(ddsbus::kLauncher), peers);
     bus->CreateEndpoints({}, {sim::Topic::kClock});
     bus->CreateControl(true, false);
+    if (!world_here) bus->SubscribeConfig();
   } catch (const cli::UsageError&) {
     throw;
   } catch (const std::exception& e) {
@@ -289,6 +234,14 @@ int Launch(const std::vector<std::string>& args) {
   out::WriteJson(out_dir + "/processes.json", {{"processes", procs}, {"launcher_pid", getpid()}});
   std::cerr << "vigil launch: " << procs.size() << " processes on domain " << domain << " (logs in "
             << out_dir << "/logs)";
+  if (!only.empty()) {
+    std::string names;
+    for (const auto& c : children) names += (names.empty() ? "" : ", ") + c.name;
+    std::cerr << "; this host runs " << names << " of the set's " << sim::PlanProcesses(spec).size()
+              << (world_here ? "" : ", with the world on another host");
+  }
+  if (!discovery_server.empty()) std::cerr << "; discovery server " << discovery_server;
+  if (!peers.empty()) std::cerr << "; peers " << peers_text;
   if (!spec.runtime.faults.empty())
     std::cerr << ", " << spec.runtime.faults.size() << " scheduled faults";
   std::cerr << "\nvigil launch: security: " << security.Describe() << "\n";
@@ -300,8 +253,8 @@ int Launch(const std::vector<std::string>& args) {
     std::cerr << "vigil launch: waiting for the external participant " << external << " on domain "
               << domain << "\n";
 
-  Child& world = children.front();
-  auto find = [&](const std::string& name) -> Child* {
+  LaunchChild* world = world_here ? &children.front() : nullptr;
+  auto find = [&](const std::string& name) -> LaunchChild* {
     for (auto& c : children)
       if (c.name == name) return &c;
     return nullptr;
@@ -312,11 +265,12 @@ int Launch(const std::vector<std::string>& args) {
   bool forwarded = false, started = false;
   Clock::time_point world_done{}, failure_at{};
   bool termed = false, killed = false;
+  std::string final_reason;     // the final Clock's end reason, once seen
   std::uint64_t seen_step = 0;  // Clocks seen so far: 0 .. seen_step - 1
   // Fast DDS never discovers a newcomer on the ports of a participant that died while the others
   // still keep it (until its lease expires): every restarted process gets ids no one had.
   int next_participant_id = static_cast<int>(children.size()) + 2;
-  auto restart = [&](Child& c, const char* reason) {
+  auto restart = [&](LaunchChild& c, const char* reason) {
     if (c.running) return;
     auto argv = RejoinArgv(c);
     argv.insert(argv.end(), {"--participant-id", std::to_string(next_participant_id)});
@@ -334,7 +288,7 @@ int Launch(const std::vector<std::string>& args) {
       for (auto& c : children) {
         if (c.pid != pid || !c.running) continue;
         c.running = false, c.status = status;
-        if (&c == &world || world_done != Clock::time_point{}) continue;
+        if (&c == world || world_done != Clock::time_point{}) continue;
         if (c.expected_exit) {
           if (c.killed_wall_ns != 0)  // a scheduled crash: the world learns when it happened
             bus->PublishControl(ddsbus::ControlNote{
@@ -351,6 +305,12 @@ int Launch(const std::vector<std::string>& args) {
           continue;
         }
         if (WIFEXITED(status) && WEXITSTATUS(status) == 3) continue;  // the world dropped it
+        if (world == nullptr &&
+            LastLine(c.log).find("the world stopped answering") != std::string::npos) {
+          // The world on another host is gone: the run is over, nobody is respawned.
+          if (world_done == Clock::time_point{}) world_done = Clock::now();
+          continue;
+        }
         if (c.role == sim::Role::kLogger && WIFEXITED(status)) {
           // A logger that gives up (e.g. its disk is full) cannot be helped by a new one: the
           // run ends, naming it; the world stops holding the clock for it.
@@ -368,6 +328,10 @@ int Launch(const std::vector<std::string>& args) {
         }
       }
     const auto now = Clock::now();
+    if (run_id.empty())
+      bus->With([&](ddsbus::Received& rx) {
+        if (!rx.configs.empty()) run_id = rx.configs.begin()->first;  // the oldest run
+      });
     // Follow the clock: scheduled faults act on the real processes at their steps.
     std::vector<sim::Clock> clocks;
     bus->With([&](ddsbus::Received& rx) {
@@ -384,12 +348,16 @@ int Launch(const std::vector<std::string>& args) {
       if (ck.step < seen_step) continue;
       seen_step = ck.step + 1;
       started = true;
+      if (ck.final) {
+        final_reason = ck.end_reason;
+        if (world == nullptr && world_done == Clock::time_point{}) world_done = now;
+      }
       for (const auto& n : ck.dropped)
-        if (Child* c = find(n); c && c->running && !c->expected_exit) {
+        if (LaunchChild* c = find(n); c && c->running && !c->expected_exit) {
           c->expected_exit = true;  // dropped by the world: it leaves by itself (exit 3)
         }
       for (const auto& f : spec.runtime.faults) {
-        Child* c = find(f.participant);
+        LaunchChild* c = find(f.participant);
         if (c == nullptr) continue;
         if (f.step == ck.step && f.kind == sim::FaultKind::kCrash && c->running) {
           c->expected_exit = true;
@@ -418,7 +386,7 @@ int Launch(const std::vector<std::string>& args) {
     // A logger's restart is not tied to a step: the world holds the clock until it is back.
     for (const auto& f : spec.runtime.faults)
       if (f.kind == sim::FaultKind::kRestart) {
-        Child* c = find(f.participant);
+        LaunchChild* c = find(f.participant);
         if (c && c->role == sim::Role::kLogger && !c->running && c->expected_exit &&
             c->restarts == 0 && seen_step <= f.step + 1) {
           ++c->restarts;
@@ -433,15 +401,19 @@ int Launch(const std::vector<std::string>& args) {
     bool any = false;
     for (const auto& c : children) any = any || c.running;
     if (!any) break;
-    if (stop_requested && !forwarded && world.running) {
-      kill(world.pid, SIGTERM);  // the world ends the run: final Clock, the logger closes the file
+    if (stop_requested && !forwarded && world != nullptr && world->running) {
+      kill(world->pid, SIGTERM);  // the world ends the run: final Clock, the logger closes the file
+      forwarded = true;
+    } else if (stop_requested && !forwarded && world == nullptr) {
+      for (const auto& c : children)  // this host's part leaves; the world goes on without it
+        if (c.running) kill(c.pid, SIGCONT), kill(c.pid, SIGTERM);
       forwarded = true;
     }
-    if (!world.running && world_done == Clock::time_point{}) world_done = now;
+    if (world != nullptr && !world->running && world_done == Clock::time_point{}) world_done = now;
     // A process failed before the run started: the world would wait out its discovery timeout.
-    if (!first_failure.empty() && world.running && !forwarded &&
+    if (!first_failure.empty() && world != nullptr && world->running && !forwarded &&
         now - failure_at > std::chrono::seconds(2)) {
-      kill(world.pid, SIGTERM);
+      kill(world->pid, SIGTERM);
       forwarded = true;
     }
     const bool ending = world_done != Clock::time_point{};
@@ -464,19 +436,30 @@ int Launch(const std::vector<std::string>& args) {
   // The exit code tells the truth: the world's verdict on the run, or the process that failed.
   int code = 0;
   const bool interrupted = stop_requested.load();
-  const bool world_ok = WIFEXITED(world.status) && WEXITSTATUS(world.status) == 0;
-  const bool world_130 = WIFEXITED(world.status) && WEXITSTATUS(world.status) == 130;
-  if (first_failure.empty() && !world_ok && !(interrupted && world_130))
+  // Without the world here, its verdict is the final Clock's end reason.
+  const bool world_ok = world != nullptr
+                            ? WIFEXITED(world->status) && WEXITSTATUS(world->status) == 0
+                            : final_reason == "completed";
+  const bool world_130 =
+      world != nullptr && WIFEXITED(world->status) && WEXITSTATUS(world->status) == 130;
+  if (first_failure.empty() && !world_ok && !(interrupted && (world_130 || world == nullptr)))
     first_failure =
-        LastLine(world.log).find("logger lost") != std::string::npos ? "logger" : "world";
-  if (!first_failure.empty()) {
+        world != nullptr && LastLine(world->log).find("logger lost") != std::string::npos ? "logger"
+                                                                                          : "world";
+  if (first_failure == "world" && world == nullptr) {
+    std::cerr << "vigil launch: the world (on another host) "
+              << (final_reason.empty() ? "was lost before the run ended"
+                                       : "ended the run: " + final_reason)
+              << "\n";
+    code = 1;
+  } else if (!first_failure.empty()) {
     for (const auto& c : children) {
       if (c.name != first_failure) continue;
       std::cerr << "vigil launch: process " << c.name << " failed (" << Describe(c)
                 << "): " << LastLine(c.log) << "\n  log: " << c.log << "\n";
     }
-    if (first_failure != "world" && !world_ok)
-      std::cerr << "vigil launch: world: " << LastLine(world.log) << "\n";
+    if (first_failure != "world" && !world_ok && world != nullptr)
+      std::cerr << "vigil launch: world: " << LastLine(world->log) << "\n";
     code = 1;
   } else if (interrupted) {
     code = 130;
@@ -499,9 +482,11 @@ int Launch(const std::vector<std::string>& args) {
       std::cerr << "vigil launch: the recording is unreadable: " << e.what() << "\n";
       code = code ? code : 1;
     }
-  } else {
+  } else if (logger_here) {
     std::cerr << "vigil launch: no recording was written (the logger did not start)\n";
     code = code ? code : 1;
+  } else {
+    std::cout << "recording: written by the logger on its host\n";
   }
   std::cout << "security: " << security.Describe() << "\n";
   if (!losses.empty()) std::cout << "processes lost and tolerated: " << losses.size() << "\n";
@@ -513,6 +498,9 @@ int Launch(const std::vector<std::string>& args) {
   summary["interrupted"] = interrupted;
   summary["processes_lost"] = losses;
   summary["faults"] = spec.runtime.faults.size();
+  summary["only"] = only;
+  summary["discovery_server"] = discovery_server;
+  summary["peers"] = peers;
   summary["shm_left"] = shm_left;
   summary["security"] = {{"enabled", security.enabled},
                          {"dir", security.dir},

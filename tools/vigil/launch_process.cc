@@ -1,0 +1,136 @@
+#include "tools/vigil/launch_process.h"
+
+#include <arpa/inet.h>
+#include <fcntl.h>
+#include <sys/statvfs.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include "sim/lockstep.h"
+#include "tools/common/cli.h"
+
+namespace vigil::cmd {
+
+std::string ExeDir() {
+  std::error_code ec;
+  const auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? "." : p.parent_path().string();
+}
+
+std::string CommandLine(const std::vector<std::string>& argv) {
+  std::string s;
+  for (const auto& a : argv) s += (s.empty() ? "" : " ") + a;
+  return s;
+}
+
+std::string LastLine(const std::string& path) {
+  std::ifstream in(path);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  if (!last.empty()) return last;
+  // A process that could not even write its log: say so, and whether the disk is full.
+  struct statvfs fs {};
+  const std::string dir = std::filesystem::path(path).parent_path().string();
+  const bool full = ::statvfs(dir.c_str(), &fs) == 0 && fs.f_bavail == 0;
+  return full ? "(its log is empty: the file system holding " + dir + " is full)"
+              : "(its log is empty)";
+}
+
+std::string Describe(const LaunchChild& c) {
+  if (WIFSIGNALED(c.status)) return "killed by signal " + std::to_string(WTERMSIG(c.status));
+  return "exit code " + std::to_string(WEXITSTATUS(c.status));
+}
+
+void Spawn(LaunchChild& c, bool append_log) {
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error("fork failed");
+  if (pid == 0) {
+    setpgid(0, 0);  // the terminal's Ctrl-C reaches `vigil launch` only; it stops the set in order
+    const int fd =
+        ::open(c.log.c_str(), O_WRONLY | O_CREAT | (append_log ? O_APPEND : O_TRUNC), 0644);
+    if (fd >= 0) dup2(fd, 1), dup2(fd, 2);
+    // Fast DDS reads the permissions' validity (UTC) as local time: the processes run in UTC.
+    setenv("TZ", "UTC", 1);
+    std::vector<char*> argv;
+    for (auto& a : c.argv) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(argv[0], argv.data());
+    std::fprintf(stderr,
+                 "cannot execute %s: %s (build the process executables: bash deploy/build.sh)\n",
+                 argv[0], std::strerror(errno));
+    _exit(127);
+  }
+  c.pid = pid;
+  c.running = true;
+  c.expected_exit = false;
+  c.stopped = false;
+}
+
+// The command line of a process that takes up its place in a running set.
+std::vector<std::string> RejoinArgv(const LaunchChild& c) {
+  auto argv = c.argv;
+  if (c.role == sim::Role::kLogger) argv.insert(argv.end(), {"--resume", "1"});
+  if (c.role == sim::Role::kAgent || c.role == sim::Role::kSensor)
+    argv.insert(argv.end(), {"--join", "1"});
+  return argv;
+}
+
+std::string NewRunId() {
+  char host[64] = {0};
+  gethostname(host, sizeof host - 1);
+  std::string ns = std::to_string(sim::WallNanos());
+  ns.insert(0, ns.size() < 19 ? 19 - ns.size() : 0, '0');
+  return ns + "-" + host + "-" + std::to_string(getpid());
+}
+
+std::vector<std::string> ParsePeers(const std::string& text) {
+  std::vector<std::string> peers;
+  std::size_t from = 0;
+  while (!text.empty() && from <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', from), text.size());
+    const std::string peer = text.substr(from, comma - from);
+    from = comma + 1;
+    in_addr addr{};
+    if (inet_pton(AF_INET, peer.c_str(), &addr) != 1)
+      throw cli::UsageError("--peers: '" + peer + "' is no IPv4 address (expected e.g. 10.0.0.2)");
+    peers.push_back(peer);
+  }
+  return peers;
+}
+
+std::vector<sim::ProcessSpec> SelectParticipants(const std::vector<sim::ProcessSpec>& plan,
+                                                 const std::string& only) {
+  if (only.empty()) return plan;
+  std::vector<bool> picked(plan.size(), false);
+  std::size_t from = 0;
+  while (from <= only.size()) {
+    const std::size_t comma = std::min(only.find(',', from), only.size());
+    const std::string entry = only.substr(from, comma - from);
+    from = comma + 1;
+    bool any = false;
+    for (std::size_t i = 0; i < plan.size(); ++i)
+      if (plan[i].name == entry || sim::RoleName(plan[i].role) == entry) picked[i] = any = true;
+    if (!any) {
+      std::string names;
+      for (const auto& p : plan) names += (names.empty() ? "" : ", ") + p.name;
+      throw cli::UsageError("--only: '" + entry +
+                            "' is no participant or role of this run (its participants: " + names +
+                            ")");
+    }
+  }
+  std::vector<sim::ProcessSpec> out;
+  for (std::size_t i = 0; i < plan.size(); ++i)
+    if (picked[i]) out.push_back(plan[i]);
+  return out;
+}
+
+}  // namespace vigil::cmd

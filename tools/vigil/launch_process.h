@@ -1,0 +1,58 @@
+#pragma once
+/// \file
+/// The processes `vigil launch` starts and watches: one `LaunchChild` per participant of the plan
+/// that runs on this host, how it is spawned (its own process group, its log as stdout and
+/// stderr, TZ=UTC), how it rejoins a running set, and how its end is described.
+
+#include <sys/types.h>
+
+#include <chrono>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sim/process_plan.h"
+
+namespace vigil::cmd {
+
+/// One process of the set, as the launcher sees it.
+struct LaunchChild {
+  std::string name;
+  sim::Role role = sim::Role::kWorld;
+  std::vector<std::string> argv;
+  pid_t pid = -1;
+  bool running = false;
+  int status = 0;  ///< waitpid status once exited
+  std::string log;
+  bool expected_exit = false;  ///< killed by a scheduled crash, or dropped by the world
+  int restarts = 0;
+  bool stopped = false;             ///< SIGSTOPped by a pause fault
+  std::int64_t killed_wall_ns = 0;  ///< when a scheduled crash's SIGKILL was sent
+  std::chrono::steady_clock::time_point resume_at{};
+};
+
+/// The directory of the running executable (to find services/bin next to it).
+std::string ExeDir();
+/// argv joined by spaces, for processes.json and the manifest.
+std::string CommandLine(const std::vector<std::string>& argv);
+/// The last non-empty line of a log; when there is none, says so (and whether the disk is full).
+std::string LastLine(const std::string& path);
+/// "exit code N" or "killed by signal N".
+std::string Describe(const LaunchChild& c);
+/// Forks and executes `c.argv` with its log as stdout and stderr (appended when `append_log`).
+void Spawn(LaunchChild& c, bool append_log = false);
+/// The command line of a process that takes up its place in a running set (--join, --resume).
+std::vector<std::string> RejoinArgv(const LaunchChild& c);
+/// A run id no other run has: wall-clock nanoseconds, host name and pid.
+std::string NewRunId();
+
+/// The addresses of --peers (comma-separated IPv4 addresses); a UsageError names a bad one.
+std::vector<std::string> ParsePeers(const std::string& text);
+
+/// The participants of `plan` that `only` selects: a comma-separated list of participant names
+/// ("world", "sensor/3", "agent/1") or roles ("sensor" = every sensor process). Empty = all.
+/// Throws cli::UsageError naming an entry that matches nothing, with the plan's names.
+std::vector<sim::ProcessSpec> SelectParticipants(const std::vector<sim::ProcessSpec>& plan,
+                                                 const std::string& only);
+
+}  // namespace vigil::cmd
