@@ -19,7 +19,7 @@ target_link_libraries(vigil_convert PUBLIC vigil_io vigil_core vigil_sim vigil_p
 vigil_warnings(vigil_convert)
 
 # DDS transport and the process executables live in services/dds and services/bin when present.
-foreach(sub os security dds bin)
+foreach(sub os security view dds bin)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt")
     add_subdirectory(${sub})
   endif()

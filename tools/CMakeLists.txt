@@ -12,7 +12,7 @@ add_executable(vigil ${VIGIL_CLI_SOURCES})
 target_link_libraries(vigil PRIVATE vigil_tools_common)
 target_link_libraries(vigil PRIVATE vigil_security)
 if(TARGET vigil_dds)
-  target_link_libraries(vigil PRIVATE vigil_dds)
+  target_link_libraries(vigil PRIVATE vigil_dds vigil_view)
 endif()
 vigil_warnings(vigil)
 

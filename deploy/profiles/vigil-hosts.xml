@@ -145,6 +145,27 @@
         </heartbeatResponseDelay>
       </times>
     </data_reader>
+    <!-- An observer's reader (vigil view): best effort, so that no writer of the set ever waits
+         for its acknowledgements; a set runs the same with or without one. -->
+    <data_reader profile_name="vigil_observer_reader">
+      <qos>
+        <reliability>
+          <kind>BEST_EFFORT</kind>
+        </reliability>
+        <durability>
+          <kind>VOLATILE</kind>
+        </durability>
+        <data_sharing>
+          <kind>OFF</kind>
+        </data_sharing>
+      </qos>
+      <topic>
+        <historyQos>
+          <kind>KEEP_LAST</kind>
+          <depth>1000</depth>
+        </historyQos>
+      </topic>
+    </data_reader>
     <!-- vigil/Control: the launcher tells the world of a death, the world tells members of a loss. -->
     <data_writer profile_name="vigil_control_writer">
       <qos>

@@ -503,6 +503,15 @@ int RunWorld(const ProcessOptions& o, std::unique_ptr<DdsTransport>* holder) {
   return Fail(std::string(sim::EndReasonText(*end)) + ": " + failure, 1);
 }
 
+sim::MissionSpec SpecOfConfig(const RunConfig& config) {
+  pb::Scenario sc;
+  io::ParseJsonMessage(config.scenario_json, "MissionConfig.scenario_json", &sc);
+  sc.mutable_runtime()->set_variant(config.variant);
+  sc.mutable_runtime()->set_mission_time(config.mission_time);
+  sc.mutable_runtime()->clear_faults();  // the world applies the schedule; members need none
+  return convert::ToMissionSpec(sc, "MissionConfig.scenario_json");
+}
+
 int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const ProcessOptions& o,
               std::unique_ptr<DdsTransport>* holder) {
   const std::string self = sim::ParticipantName(role, ids);
@@ -541,12 +550,7 @@ int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const Proce
   const std::string world_origin = config.origin;
   sim::MissionSpec spec;
   try {
-    pb::Scenario sc;
-    io::ParseJsonMessage(config.scenario_json, "MissionConfig.scenario_json", &sc);
-    sc.mutable_runtime()->set_variant(config.variant);
-    sc.mutable_runtime()->set_mission_time(config.mission_time);
-    sc.mutable_runtime()->clear_faults();  // the world applies the schedule; members need none
-    spec = convert::ToMissionSpec(sc, "MissionConfig.scenario_json");
+    spec = SpecOfConfig(config);
   } catch (const io::InputError& e) {
     return Fail(e.what(), 2);
   }

@@ -55,6 +55,11 @@ struct ProcessOptions {
   bool resume = false;  ///< append to `out` (a respawned logger) instead of creating it
 };
 
+/// The run a world announced (its MissionConfig), as members and observers plan it: the
+/// scenario with the world's variant and mission time, without the fault schedule (the world
+/// applies it). Throws io::InputError naming the field of a bad scenario.
+sim::MissionSpec SpecOfConfig(const RunConfig& config);
+
 /// `transport` receives the process's participant, which the caller deletes once the run is over
 /// (with DdsTransport::Leave: leaving can hang in a secure set).
 int RunWorld(const ProcessOptions& opts, std::unique_ptr<DdsTransport>* transport);

@@ -81,12 +81,8 @@ void RunOnThreeHosts(const ScratchDir& dir, const Hosts& hosts, int domain,
   EXPECT_NE(ReadTextFile(dir.File("h2.out")).find("recording: written by the logger on its host"),
             std::string::npos);
 
-  const auto ref = RunVigil({"run", SourcePath(kScenario), "--in-process", "--quiet",
-                             "--mission-time", kMissionTime, "--out", dir.File("inproc")});
-  ASSERT_EQ(ref.exit_code, 0) << ref.err;
-  const auto d = RunVigil({"record", "diff", dir.File("inproc/run.vrec"), dir.File("h1/run.vrec")});
-  EXPECT_EQ(d.exit_code, 0) << d.out << d.err;
-  EXPECT_NE(d.out.find("equal:"), std::string::npos) << d.out;
+  EXPECT_TRUE(
+      EqualsInProcessRun(dir.File("h1/run.vrec"), kScenario, {"--mission-time", kMissionTime}));
 }
 
 TEST(SeveralHosts, APlainSetOverUdpWithTheDiscoveryServerRecordsTheInProcessRun) {

@@ -50,13 +50,8 @@ TEST_P(ProcessSetTest, FullSetVisitsEveryStationaryAgentAndRecordsWhatOneProcess
   EXPECT_EQ(manifest["processes"].size(), variant == "central" ? 11u : 10u);
   EXPECT_EQ(manifest["scenario_sha256"], rec.header.scenario_sha256());
   // Determinism: the same scenario and seed in one process give the same samples.
-  test::ScratchDir one("inproc-" + variant);
-  ASSERT_EQ(test::RunVigil({"run", test::SourcePath(kScenario), "--in-process", "--quiet",
-                            "--variant", variant, "--mission-time", "30", "--out", one.path()})
-                .exit_code,
-            0);
-  const auto diff = test::RunVigil({"record", "diff", one.File("run.vrec"), dir.File("run.vrec")});
-  EXPECT_EQ(diff.exit_code, 0) << diff.out;
+  EXPECT_TRUE(EqualsInProcessRun(dir.File("run.vrec"), kScenario,
+                                 {"--variant", variant, "--mission-time", "30"}));
 }
 
 INSTANTIATE_TEST_SUITE_P(Variants, ProcessSetTest,
@@ -81,13 +76,7 @@ TEST(PursuitOverDds, TheProcessSetFliesThePursuitMissionAsOneProcessWould) {
   std::set<std::string> sources;
   for (const auto& x : rec.records) sources.insert(x.source());
   EXPECT_EQ(sources.count("sensor/9"), 1u);
-  test::ScratchDir one("inproc-pursuit");
-  ASSERT_EQ(test::RunVigil({"run", test::SourcePath(scenario), "--in-process", "--quiet",
-                            "--mission-time", "10", "--out", one.path()})
-                .exit_code,
-            0);
-  const auto diff = test::RunVigil({"record", "diff", one.File("run.vrec"), dir.File("run.vrec")});
-  EXPECT_EQ(diff.exit_code, 0) << diff.out;
+  EXPECT_TRUE(EqualsInProcessRun(dir.File("run.vrec"), scenario, {"--mission-time", "10"}));
 }
 
 TEST(ProcessSetStop, SigintStopsEveryProcessAndClosesTheRecording) {

@@ -133,13 +133,7 @@ TEST(Respawn, ARespawnedLoggerLeavesNoGapInTheRecording) {
   EXPECT_TRUE(EveryStepHasItsClock(k.rec)) << "a gap in the recording";
   EXPECT_NE(k.err.find("respawned logger"), std::string::npos) << k.err;
   // The same samples as one process records (a logger's loss is invisible in the recording).
-  ScratchDir one("respawn-inproc");
-  ASSERT_EQ(RunVigil({"run", SourcePath(kScenario), "--in-process", "--quiet", "--mission-time",
-                      "60", "--out", one.path()})
-                .exit_code,
-            0);
-  const auto diff = RunVigil({"record", "diff", one.File("run.vrec"), dir.File("run.vrec")});
-  EXPECT_EQ(diff.exit_code, 0) << diff.out;
+  EXPECT_TRUE(EqualsInProcessRun(dir.File("run.vrec"), kScenario, {"--mission-time", "60"}));
 }
 
 // The same fault schedule flown by real processes (SIGKILL, a fresh process, SIGSTOP/SIGCONT) and
@@ -151,13 +145,9 @@ TEST_P(FaultTwinTest, AFaultedDdsRunRecordsWhatItsInProcessTwinRecords) {
   ScratchDir dir("twin-dds");
   const auto r = Launch(dir, domain, variant, "60", kScenario, {"--fault", faults});
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err << SetLogs(dir);
-  ScratchDir one("twin-inproc");
-  const auto i =
-      RunVigil({"run", SourcePath(kScenario), "--in-process", "--quiet", "--variant", variant,
-                "--mission-time", "60", "--fault", faults, "--out", one.path()});
-  ASSERT_EQ(i.exit_code, 0) << i.out << i.err;
-  const auto diff = RunVigil({"record", "diff", one.File("run.vrec"), dir.File("run.vrec")});
-  EXPECT_EQ(diff.exit_code, 0) << diff.out;
+  EXPECT_TRUE(
+      EqualsInProcessRun(dir.File("run.vrec"), kScenario,
+                         {"--variant", variant, "--mission-time", "60", "--fault", faults}));
   const auto rec = io::ReadRecording(dir.File("run.vrec"));
   EXPECT_FALSE(Events(rec, sim::EventKind::kParticipantLost).empty());
   EXPECT_FALSE(Events(rec, sim::EventKind::kParticipantJoined).empty());
@@ -198,13 +188,7 @@ TEST(SecondSet, ASecondWorldOnTheDomainIsRefusedAndTheRunningSetNeverNotices) {
   EXPECT_EQ(LaunchExitCode(dir), 0);
   const auto out = ReadTextFile(dir.File("launch.out"));
   EXPECT_EQ(out.find("processes lost"), std::string::npos) << out;
-  ScratchDir one("second-inproc");
-  ASSERT_EQ(RunVigil({"run", SourcePath(kScenario), "--in-process", "--quiet", "--mission-time",
-                      "60", "--out", one.path()})
-                .exit_code,
-            0);
-  const auto diff = RunVigil({"record", "diff", one.File("run.vrec"), dir.File("run.vrec")});
-  EXPECT_EQ(diff.exit_code, 0) << diff.out;
+  EXPECT_TRUE(EqualsInProcessRun(dir.File("run.vrec"), kScenario, {"--mission-time", "60"}));
 }
 
 TEST(ExitCode, AKilledWorldEndsTheSetWithExitOneNamingTheWorld) {

@@ -13,6 +13,7 @@
 #include <thread>
 #include <vector>
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "services/io/recording.h"
@@ -121,6 +122,22 @@ inline bool Alive(int pid) { return kill(pid, 0) == 0; }
 inline std::string SetLogs(const test::ScratchDir& dir) {
   return test::ReadTextFile(dir.File("launch.err")) +
          test::RunShell("tail -n 5 " + dir.path() + "/logs/* 2>&1").out;
+}
+
+/// Whether the recording `vrec` equals (`vigil record diff`, wall-clock stamps aside) what one
+/// process records for `scenario` with `run_args` (e.g. --mission-time 60, --variant, --fault).
+inline ::testing::AssertionResult EqualsInProcessRun(const std::string& vrec,
+                                                     const std::string& scenario,
+                                                     const std::vector<std::string>& run_args) {
+  test::ScratchDir one("inproc");
+  std::vector<std::string> args{
+      "run", test::SourcePath(scenario), "--in-process", "--quiet", "--out", one.path()};
+  args.insert(args.end(), run_args.begin(), run_args.end());
+  const auto run = test::RunVigil(args);
+  if (run.exit_code != 0) return ::testing::AssertionFailure() << "vigil run failed: " << run.err;
+  const auto d = test::RunVigil({"record", "diff", one.File("run.vrec"), vrec});
+  if (d.exit_code != 0) return ::testing::AssertionFailure() << d.out << d.err;
+  return ::testing::AssertionSuccess();
 }
 
 /// Waits up to `seconds` for `pid` to exit; 0 when it did, -1 when it still runs.

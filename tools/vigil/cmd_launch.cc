@@ -48,7 +48,7 @@ int Launch(const std::vector<std::string>& args) {
   std::string scenario, variant, out_dir = "out/launch", profile, json_path, external, faults;
   std::string log_level = "info", secure_dir, only, discovery_server, peers_text;
   bool insecure = false;
-  int domain = 17, respawn = 0;
+  int domain = 17, respawn = 0, view_port = 0;
   double rate = 0, mission_time = 0, discovery_timeout = 30;
   p.Positional("SCENARIO", "scenario file (JSON)", &scenario);
   p.Option("variant", "central | decentralized (default: the scenario's)", &variant);
@@ -93,7 +93,13 @@ int Launch(const std::vector<std::string>& args) {
            "IPv4 addresses of every host of the set, comma-separated: unicast discovery across "
            "hosts (what a secure set uses; docs/hosts.md)",
            &peers_text);
+  p.Option("view",
+           "also start `vigil view` on 127.0.0.1:PORT: a web page of the running set (an "
+           "observer, not part of the lock-step; docs/view.md)",
+           &view_port);
   p.Parse(args);
+  if (p.Given("view") && (view_port < 1 || view_port > 65535))
+    throw cli::UsageError("--view: expected a port 1..65535");
   const std::vector<std::string> peers = ParsePeers(peers_text);
   if (!peers.empty() && !discovery_server.empty())
     throw cli::UsageError("--peers and --discovery-server: choose one way of discovery");
@@ -230,6 +236,26 @@ int Launch(const std::vector<std::string>& args) {
     if (security.enabled) std::this_thread::sleep_for(std::chrono::milliseconds(250));
     procs.push_back(
         {{"name", c.name}, {"pid", c.pid}, {"command", CommandLine(c.argv)}, {"log", c.log}});
+  }
+  LaunchChild viewer;  // not part of the set: the world never waits for it
+  if (view_port > 0) {
+    viewer.name = "view";
+    viewer.argv = {ExeDir() + "/vigil",
+                   "view",
+                   "--domain",
+                   std::to_string(domain),
+                   "--port",
+                   std::to_string(view_port),
+                   "--profile",
+                   profile,
+                   "--wait",
+                   std::to_string(discovery_timeout),
+                   "--exit-when-done"};
+    if (security.enabled) viewer.argv.insert(viewer.argv.end(), {"--security", security.dir});
+    viewer.log = out_dir + "/logs/view.log";
+    Spawn(viewer);
+    std::cerr << "vigil launch: the set's view: http://127.0.0.1:" << view_port << "/ (log "
+              << viewer.log << ")\n";
   }
   out::WriteJson(out_dir + "/processes.json", {{"processes", procs}, {"launcher_pid", getpid()}});
   std::cerr << "vigil launch: " << procs.size() << " processes on domain " << domain << " (logs in "
@@ -428,6 +454,10 @@ int Launch(const std::vector<std::string>& args) {
       killed = true;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  if (viewer.pid > 0 && waitpid(viewer.pid, nullptr, WNOHANG) == 0) {
+    kill(viewer.pid, SIGTERM);  // it exits by itself after the final Clock; this is in case not
+    waitpid(viewer.pid, nullptr, 0);
   }
   const bool left = ddsbus::DdsTransport::Leave(std::move(bus), 5.0);
   const double wall = std::chrono::duration<double>(Clock::now() - start).count();

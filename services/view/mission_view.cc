@@ -1,0 +1,167 @@
+#include "services/view/mission_view.h"
+
+#include <cmath>
+#include <variant>
+
+#include "sim/pursuit/pursuit_setup.h"
+
+namespace vigil::view {
+namespace {
+
+const char* EventName(sim::EventKind k) {
+  switch (k) {
+    case sim::EventKind::kVisit:
+      return "visit";
+    case sim::EventKind::kRefuel:
+      return "refuel";
+    case sim::EventKind::kDeadlineMissed:
+      return "deadline missed";
+    case sim::EventKind::kOutOfFuel:
+      return "out of fuel";
+    case sim::EventKind::kMission:
+      return "mission";
+    case sim::EventKind::kParticipantLost:
+      return "participant lost";
+    case sim::EventKind::kParticipantJoined:
+      return "participant joined";
+    case sim::EventKind::kVariantChanged:
+      return "variant changed";
+  }
+  return "event";
+}
+
+constexpr std::size_t kEventsShown = 60;
+
+}  // namespace
+
+MissionView::MissionView(const sim::MissionSpec& spec)
+    : spec_(spec),
+      metrics_(spec),
+      slack_(spec.stationary.size(), 0.0),
+      missed_(spec.stationary.size(), 0) {
+  for (std::size_t i = 0; i < spec.stationary.size(); ++i) slack_[i] = spec.stationary[i].deadline;
+  for (const auto& m : spec.mobile) {
+    Agent a;
+    const auto p = spec.NodePosition(m.start_node);
+    a.state.agent = m.id, a.state.x = p.x(), a.state.y = p.y(), a.state.at = m.start_node;
+    a.state.fuel = m.fuel_capacity > 0 ? m.initial_fuel : 0.0;
+    agents_[m.id] = a;
+  }
+}
+
+void MissionView::Add(const sim::Envelope& e) {
+  metrics_.Add(e);
+  if (e.step >= step_) step_ = e.step, time_ = e.time;
+  if (e.wall_ns > wall_ns_) wall_ns_ = e.wall_ns;
+  if (const auto* a = std::get_if<sim::AgentState>(&e.payload)) {
+    Agent& v = agents_[a->agent];
+    const double dx = a->x - v.state.x, dy = a->y - v.state.y;
+    if (std::hypot(dx, dy) > 1e-9) {
+      v.heading = std::atan2(dy, dx);
+    } else if (a->destination != sim::kNoNode) {
+      const auto to = spec_.NodePosition(a->destination);
+      if (std::hypot(to.x() - a->x, to.y() - a->y) > 1e-9)
+        v.heading = std::atan2(to.y() - a->y, to.x() - a->x);
+    }
+    v.state = *a, v.seen = true;
+  } else if (const auto* w = std::get_if<sim::WorldState>(&e.payload)) {
+    if (w->slack.size() == slack_.size()) slack_ = w->slack;
+    truth_ = w->truth;
+  } else if (const auto* m = std::get_if<sim::MissionEvent>(&e.payload)) {
+    if (m->kind == sim::EventKind::kDeadlineMissed) {
+      const int i = spec_.StationaryIndex(static_cast<std::uint32_t>(std::max(0, m->node)));
+      if (i >= 0) ++missed_[static_cast<std::size_t>(i)];
+    }
+    if (m->kind == sim::EventKind::kParticipantLost) lost_.push_back(m->text);
+    events_.push_back({{"n", event_count_++},
+                       {"kind", EventName(m->kind)},
+                       {"time", m->time},
+                       {"agent", m->agent},
+                       {"node", m->node},
+                       {"value", m->value},
+                       {"text", m->text}});
+    if (events_.size() > kEventsShown) events_.pop_front();
+  }
+}
+
+nlohmann::json MissionView::Map() const {
+  nlohmann::json stationary = nlohmann::json::array(), agents = nlohmann::json::array(),
+                 roads = nlohmann::json::array();
+  for (const auto& s : spec_.stationary)
+    stationary.push_back({{"id", s.id},
+                          {"name", s.name},
+                          {"x", s.position.x()},
+                          {"y", s.position.y()},
+                          {"deadline", s.deadline}});
+  for (const auto& m : spec_.mobile)
+    agents.push_back(
+        {{"id", m.id}, {"name", m.name}, {"speed", m.speed}, {"fuel_capacity", m.fuel_capacity}});
+  if (const auto* p = dynamic_cast<const sim::PursuitSetup*>(spec_.config.get())) {
+    // Road nodes are the problem's stationary agents in order, then the base (scenario id 0).
+    const auto& net = p->problem.roads;
+    auto id = [&](int node) -> std::int64_t {
+      return net.IsBase(node) ? 0 : p->stationary_ids.at(static_cast<std::size_t>(node));
+    };
+    for (int a = 0; a < net.node_count(); ++a)
+      for (const auto& arc : net.Arcs(a))
+        if (a < arc.to || net.RoadLength(arc.to, a) < 0) roads.push_back({id(a), id(arc.to)});
+  }
+  return {{"name", spec_.name},
+          {"mission", spec_.runtime.mission},
+          {"variant", sim::VariantName(spec_.runtime.variant)},
+          {"step", spec_.runtime.step},
+          {"steps", spec_.Steps()},
+          {"has_base", spec_.has_base},
+          {"base", {{"x", spec_.base.x()}, {"y", spec_.base.y()}}},
+          {"stationary", stationary},
+          {"agents", agents},
+          {"roads", roads}};
+}
+
+nlohmann::json MissionView::Frame() const {
+  nlohmann::json agents = nlohmann::json::array(), stationary = nlohmann::json::array();
+  for (const auto& [id, a] : agents_) {
+    const auto* spec = [&]() -> const sim::MobileSpec* {
+      for (const auto& m : spec_.mobile)
+        if (m.id == id) return &m;
+      return nullptr;
+    }();
+    agents.push_back({{"id", id},
+                      {"x", a.state.x},
+                      {"y", a.state.y},
+                      {"heading", a.heading},
+                      {"at", a.state.at},
+                      {"destination", a.state.destination},
+                      {"fuel", a.state.fuel},
+                      {"fuel_capacity", spec ? spec->fuel_capacity : 0.0},
+                      {"out_of_fuel", a.state.out_of_fuel},
+                      {"refuels", a.state.refuels},
+                      {"seen", a.seen}});
+  }
+  for (std::size_t i = 0; i < spec_.stationary.size(); ++i)
+    stationary.push_back({{"id", spec_.stationary[i].id},
+                          {"slack", slack_[i]},
+                          {"deadline", spec_.stationary[i].deadline},
+                          {"missed", missed_[i]}});
+  const auto m = metrics_.Result();
+  std::uint64_t visits = 0;
+  for (const auto& s : m.stationary) visits += s.visits;
+  return {{"step", step_},
+          {"time", time_},
+          {"wall_ns", wall_ns_},
+          {"agents", agents},
+          {"stationary", stationary},
+          {"truth", truth_},
+          {"events", nlohmann::json(std::vector<nlohmann::json>(events_.begin(), events_.end()))},
+          {"lost", lost_},
+          {"metrics",
+           {{"missed_deadlines", m.missed_deadlines},
+            {"worst_slack", m.worst_slack},
+            {"visits", visits},
+            {"intruders", m.intruders},
+            {"captured", m.captured},
+            {"escaped", m.lost},
+            {"out_of_fuel", m.out_of_fuel}}}};
+}
+
+}  // namespace vigil::view

@@ -1,0 +1,136 @@
+// vigil view: what the page is given (MissionView), and the page itself in a real browser over a
+// recording (the live view of a running set is tests/dds/view_live_test.cc).
+#include <gtest/gtest.h>
+
+#include <signal.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <thread>
+
+#include "services/convert/runtime_convert.h"
+#include "services/view/mission_view.h"
+#include "tests/support/browser.h"
+#include "tests/support/test_support.h"
+
+namespace vigil::test {
+namespace {
+
+sim::Envelope At(std::uint64_t step, sim::Payload p) {
+  sim::Envelope e;
+  e.step = step, e.time = 0.1 * static_cast<double>(step), e.payload = std::move(p);
+  return e;
+}
+
+TEST(MissionView, AFrameHoldsPositionsHeadingsSlackMissesAndTheEventLog) {
+  const auto spec = convert::LoadMissionSpec(SourcePath("sim/scenarios/visitation-team.json"));
+  view::MissionView v(spec);
+  const auto map = v.Map();
+  EXPECT_EQ(map["stationary"].size(), 6u);
+  EXPECT_EQ(map["agents"].size(), 2u);
+  EXPECT_EQ(map["base"]["x"], 50.0);
+  sim::AgentState a;
+  a.agent = 1, a.x = 50, a.y = 41, a.destination = 5;  // moved straight up from the base
+  v.Add(At(3, a));
+  sim::WorldState w;
+  w.slack = {1, 2, 3, 4, 5, -0.5};
+  v.Add(At(3, w));
+  sim::MissionEvent miss;
+  miss.kind = sim::EventKind::kDeadlineMissed, miss.node = 6, miss.time = 0.3;
+  v.Add(At(3, miss));
+  sim::MissionEvent lost;
+  lost.kind = sim::EventKind::kParticipantLost, lost.text = "agent/2";
+  v.Add(At(4, lost));
+  const auto f = v.Frame();
+  EXPECT_EQ(f["step"], 4u);
+  const auto& agent1 = f["agents"][0];
+  EXPECT_EQ(agent1["id"], 1u);
+  EXPECT_EQ(agent1["y"], 41.0);
+  EXPECT_NEAR(agent1["heading"].get<double>(), M_PI / 2, 1e-9);
+  EXPECT_EQ(agent1["destination"], 5);
+  EXPECT_EQ(f["stationary"][5]["slack"], -0.5);
+  EXPECT_EQ(f["stationary"][5]["missed"], 1u);
+  EXPECT_EQ(f["stationary"][0]["missed"], 0u);
+  EXPECT_EQ(f["metrics"]["missed_deadlines"], 1u);
+  ASSERT_EQ(f["events"].size(), 2u);
+  EXPECT_EQ(f["events"][0]["kind"], "deadline missed");
+  EXPECT_EQ(f["events"][1]["n"], 1u);
+  EXPECT_EQ(f["lost"], nlohmann::json::array({"agent/2"}));
+}
+
+// Starts `vigil view ARGS` in the background; its pid, and its address once it printed it.
+struct ViewProcess {
+  int pid = -1;
+  std::string url;
+  ViewProcess(const ScratchDir& dir, const std::string& args) {
+    const auto r = RunShell(std::string(VIGIL_CLI) + " view " + args + " > " +
+                            dir.File("view.log") + " 2>&1 & echo $!");
+    pid = std::stoi(r.out);
+    for (int i = 0; i < 200 && url.empty(); ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      url = ViewAddress(ReadTextFile(dir.File("view.log")));
+    }
+  }
+  ~ViewProcess() {
+    if (pid > 0) kill(pid, SIGTERM);
+  }
+};
+
+/// Where the tests keep their screenshots (not removed with the scratch directories).
+std::string ScreenshotPath(const std::string& name) {
+  const std::string dir = std::string(VIGIL_BINARY_DIR) + "/view-screenshots";
+  std::filesystem::create_directories(dir);
+  return dir + "/" + name;
+}
+
+TEST(ViewPage, AReplayShowsEveryAgentAdvancesAndMarksAMissedDeadline) {
+  ScratchDir dir("view-replay");
+  // The shipped scenario with s1's deadline cut to 2 s: nobody reaches it in time.
+  auto text = ReadTextFile(SourcePath("sim/scenarios/visitation-team.json"));
+  const std::string s1 = "\"x\": 10, \"y\": 10}, \"deadline\": 40}";
+  ASSERT_NE(text.find(s1), std::string::npos);
+  text.replace(text.find(s1), s1.size(), "\"x\": 10, \"y\": 10}, \"deadline\": 2}");
+  WriteTextFile(dir.File("short.json"), text);
+  const auto run = RunVigil({"run", dir.File("short.json"), "--in-process", "--quiet",
+                             "--mission-time", "20", "--out", dir.File("run")});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  ViewProcess view(dir, dir.File("run/run.vrec") + " --port 0");
+  ASSERT_FALSE(view.url.empty()) << ReadTextFile(dir.File("view.log"));
+
+  const auto first = PageDom(view.url, 1000);
+  ASSERT_NE(first.find("id=\"map\""), std::string::npos) << "no page: is chromium installed?";
+  EXPECT_EQ(Count(first, "class=\"agent\""), 2);
+  EXPECT_EQ(Count(first, "class=\"node stationary "), 6);
+  EXPECT_EQ(Count(first, "class=\"slack-row"), 6);
+  EXPECT_NE(first.find(">replay<"), std::string::npos);
+  const double step1 = Shown(first, "step");
+  EXPECT_GT(step1, 0);
+  EXPECT_EQ(Shown(first, "steps"), 200);
+  const double step2 = Shown(PageDom(view.url, 1000), "step");
+  EXPECT_GT(step2, step1) << "the replay does not advance";
+
+  // Seek to the end: s1's deadline was missed, and the page says so.
+  ASSERT_EQ(RunShell("curl -s -X POST '" + view.url + "control?action=seek&value=200'").exit_code,
+            0);
+  const auto end = PageDom(view.url, 500);
+  EXPECT_EQ(Shown(end, "step"), 200);
+  EXPECT_EQ(Count(end, "class=\"slack-row missed\""), 1) << "s1 is not marked missed";
+  EXPECT_NE(end.find("deadline missed"), std::string::npos);
+  EXPECT_TRUE(PageScreenshot(view.url, ScreenshotPath("replay-visitation.png")));
+}
+
+TEST(ViewPage, BadInputIsRefusedNamingIt) {
+  auto r = RunVigil({"view", "/nonexistent/run.vrec"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("/nonexistent/run.vrec"), std::string::npos) << r.err;
+  r = RunVigil({"view"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("give either a recording (RUN.vrec) or --domain N"), std::string::npos);
+  r = RunVigil({"view", "--domain", "3", "--port", "70000"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--port: expected 0..65535"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace vigil::test
