@@ -85,9 +85,12 @@ TEST(SecureSet, RunsToThePlainRunsRecordingWhileAnOutsiderReadsAndForgesNothing)
   EXPECT_FALSE(Manifest(plain)["outcome"]["security"]["enabled"].get<bool>());
 
   const int intruder = StartIntruder(idir, 143);
-  const auto s = LaunchSecure(secure, 143, "20");
+  // With a viewer, which joins with the observer certificate (reads only, docs/view.md).
+  const auto s = LaunchSecure(secure, 143, "20", {"--view", "28143"});
   const auto report = StopIntruder(idir, intruder);
   ASSERT_EQ(s.exit_code, 0) << s.err << SetLogs(secure);
+  EXPECT_NE(ReadTextFile(secure.File("logs/view.log")).find("observing run"), std::string::npos)
+      << ReadTextFile(secure.File("logs/view.log"));
   EXPECT_NE(s.out.find("security: DDS Security on"), std::string::npos) << s.out;
   const auto m = Manifest(secure)["outcome"]["security"];
   EXPECT_TRUE(m["enabled"].get<bool>());
