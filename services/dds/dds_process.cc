@@ -655,10 +655,11 @@ int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const Proce
     if (!started) {
       // Our writer matching the world's reader does not mean the world's reader has matched us
       // yet; a volatile reader drops what came before its own match. So the ready announcement
-      // is repeated until the world answers with the Clock that admits us.
+      // is repeated until the world answers with the Clock that admits us. The world may wait
+      // up to its discovery timeout for the slowest member (a secure set's handshakes under
+      // load), so the first Clock may come that much later (a dead world is noticed sooner).
       const auto until = SteadyClock::now() +
-                         std::chrono::duration<double>(o.join ? o.discovery_timeout + clock_timeout
-                                                              : clock_timeout);
+                         std::chrono::duration<double>(o.discovery_timeout + clock_timeout);
       while (!got && !g_stop && SteadyClock::now() < until) {
         got = tr->Wait(has_clock, kReadyRepeat, &g_stop);
         if (!got) {

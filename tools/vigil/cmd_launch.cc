@@ -60,7 +60,9 @@ int Launch(const std::vector<std::string>& args) {
   p.Option("mission-time", "override runtime.mission_time", &mission_time);
   p.Option("profile", "Fast DDS XML profile (default: the one built next to the executables)",
            &profile);
-  p.Option("discovery-timeout", "seconds every process may take to find the others",
+  p.Option("discovery-timeout",
+           "seconds every process may take to find the others (default 30; 120 in a secure set, "
+           "whose handshakes take long on a loaded machine)",
            &discovery_timeout);
   p.Option("json", "write the summary as JSON", &json_path);
   p.Option("external",
@@ -144,6 +146,7 @@ int Launch(const std::vector<std::string>& args) {
     setenv("ROS_DISCOVERY_SERVER", discovery_server.c_str(), 1);
   }
   const LaunchSecurity security = PrepareSecurity(spec, secure_dir, insecure, out_dir, external);
+  if (security.enabled && !p.Given("discovery-timeout")) discovery_timeout = 120;
   // A pause shorter than the step timeout is survived: nobody may drop a silent process sooner.
   const std::string lease = PrintNumber(spec.runtime.step_timeout + 2);
 
