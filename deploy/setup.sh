@@ -15,7 +15,7 @@ PACKAGES=(
   gnuplot-nox
   python3 python3-protobuf
   clang-format clang-tidy
-  libcpp-httplib-dev iproute2 chromium
+  libcpp-httplib-dev iproute2 chromium curl
 )
 
 missing=()
