@@ -3,7 +3,6 @@
 #include <fcntl.h>
 #include <openssl/sha.h>
 #include <unistd.h>
-#include <zlib.h>
 
 #include <cerrno>
 #include <cstring>
@@ -17,6 +16,7 @@
 #include <google/protobuf/io/zero_copy_stream_impl_lite.h>
 
 #include "scenario.pb.h"
+#include "services/io/crc32.h"
 #include "services/io/input_error.h"
 #include "services/io/json_message.h"
 #include "services/io/record_codec.h"
@@ -31,11 +31,6 @@ constexpr std::size_t kMagicSize = 8;
 constexpr std::uint32_t kFormatVersion = 2;
 constexpr std::size_t kFrameHead = 8;    // length + its CRC
 constexpr std::size_t kFrameExtra = 12;  // head + payload CRC
-
-std::uint32_t Crc32(const char* p, std::size_t n) {
-  return static_cast<std::uint32_t>(
-      ::crc32(::crc32(0L, Z_NULL, 0), reinterpret_cast<const Bytef*>(p), static_cast<uInt>(n)));
-}
 
 void PutU32(std::string* s, std::uint32_t v) {
   for (int k = 0; k < 4; ++k) s->push_back(static_cast<char>((v >> (8 * k)) & 0xffu));
@@ -87,13 +82,15 @@ std::string DamageText(const Damage& d) {
   return s + " (`vigil record verify` for details; --salvage reads the records that check)";
 }
 
-void AddFile(const google::protobuf::FileDescriptor* f, google::protobuf::FileDescriptorSet* set) {
+}  // namespace
+
+void AddFileWithImports(const google::protobuf::FileDescriptor* f,
+                        google::protobuf::FileDescriptorSet* set) {
   for (const auto& existing : set->file())
     if (existing.name() == f->name()) return;
-  for (int i = 0; i < f->dependency_count(); ++i) AddFile(f->dependency(i), set);
+  for (int i = 0; i < f->dependency_count(); ++i) AddFileWithImports(f->dependency(i), set);
   f->CopyTo(set->add_file());
 }
-}  // namespace
 
 std::string Sha256Hex(const std::string& data) {
   unsigned char digest[SHA256_DIGEST_LENGTH];
@@ -122,8 +119,8 @@ pb::RecordingHeader MakeRecordingHeader(const sim::MissionSpec& spec,
   for (const auto& p : participants) h.add_participants(p);
   h.set_step(spec.runtime.step);
   h.set_start_wall_ns(sim::WallNanos());
-  AddFile(pb::Record::descriptor()->file(), h.mutable_descriptors());
-  AddFile(pb::Scenario::descriptor()->file(), h.mutable_descriptors());
+  AddFileWithImports(pb::Record::descriptor()->file(), h.mutable_descriptors());
+  AddFileWithImports(pb::Scenario::descriptor()->file(), h.mutable_descriptors());
   return h;
 }
 

@@ -31,6 +31,10 @@ namespace vigil::io {
 /// SHA-256 of `data`, lower-case hex.
 std::string Sha256Hex(const std::string& data);
 
+/// Adds `f` to `set` after its imports (each file once): a set any Protobuf runtime can build.
+void AddFileWithImports(const google::protobuf::FileDescriptor* f,
+                        google::protobuf::FileDescriptorSet* set);
+
 /// A header for a run of `spec` (descriptors, revision, wall clock filled in).
 pb::RecordingHeader MakeRecordingHeader(const sim::MissionSpec& spec,
                                         const std::string& scenario_json,
