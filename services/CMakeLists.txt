@@ -10,7 +10,7 @@ add_library(vigil_io STATIC ${VIGIL_IO_SOURCES})
 find_package(OpenSSL REQUIRED)
 find_package(ZLIB REQUIRED)
 target_link_libraries(vigil_io PUBLIC vigil_core vigil_sim vigil_proto
-                      PRIVATE OpenSSL::Crypto ZLIB::ZLIB)
+                      PRIVATE OpenSSL::Crypto ZLIB::ZLIB nlohmann_json::nlohmann_json)
 vigil_warnings(vigil_io)
 
 file(GLOB VIGIL_CONVERT_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/convert/*.cc")

@@ -1,9 +1,11 @@
-// `vigil record info|dump|export|diff`: read .vrec recordings (services/io/recording.h).
+// `vigil record info|dump|export|diff|verify`: read .vrec recordings (services/io/recording.h).
 #include <google/protobuf/util/json_util.h>
 
 #include <iostream>
 #include <sstream>
 
+#include "services/io/json_message.h"
+#include "services/io/mcap_export.h"
 #include "services/io/record_codec.h"
 #include "services/io/recording.h"
 #include "tools/common/cli.h"
@@ -86,9 +88,18 @@ std::string CsvField(const std::string& s) {
 }
 
 int Export(const std::string& path, const std::string& csv, const std::string& json,
-           io::ReadMode mode) {
-  if (csv.empty() && json.empty()) throw cli::UsageError("export needs --csv FILE or --json FILE");
+           const std::string& mcap, io::ReadMode mode) {
+  if (csv.empty() && json.empty() && mcap.empty())
+    throw cli::UsageError("export needs --csv FILE, --json FILE or --mcap FILE");
   const auto rec = io::ReadRecording(path, mode);
+  if (!mcap.empty()) {
+    io::McapExportSummary m;
+    io::WriteFileAtomic(mcap, io::RecordingToMcap(rec, path, &m));
+    std::cout << mcap << ": " << m.channels << " channels, " << m.schemas << " schemas, "
+              << m.messages << " messages (" << m.records << " records";
+    if (m.skipped > 0) std::cout << ", " << m.skipped << " without a known payload skipped";
+    std::cout << ")\n";
+  }
   if (!csv.empty()) {
     std::ostringstream s;
     s << "step,time,source,seq,wall_ns,topic,payload\n";
@@ -170,16 +181,19 @@ int Verify(const std::string& path) {
 }
 
 int Record(const std::vector<std::string>& args) {
-  cli::ArgParser p("vigil record",
-                   "inspect a .vrec recording: info | dump | export --csv F --json F | diff A B | "
-                   "verify");
-  std::string action, file, other, csv, json;
+  cli::ArgParser p(
+      "vigil record",
+      "inspect a .vrec recording: info | dump | export --csv F --json F --mcap F | diff A B | "
+      "verify");
+  std::string action, file, other, csv, json, mcap;
   bool salvage = false;
   p.Positional("ACTION", "info, dump, export, diff or verify", &action);
   p.Positional("RUN.vrec", "recording", &file);
   p.Positional("OTHER.vrec", "second recording (diff)", &other, false);
   p.Option("csv", "export: write CSV here", &csv);
   p.Option("json", "info: summary JSON; export: every record as JSON", &json);
+  p.Option("mcap", "export: an MCAP file for Foxglove (Protobuf channels per topic, 3D scene, log)",
+           &mcap);
   p.Switch("salvage",
            "read a damaged recording anyway: skip the records whose checksums fail (and say so)",
            &salvage);
@@ -187,7 +201,7 @@ int Record(const std::vector<std::string>& args) {
   const io::ReadMode mode = salvage ? io::ReadMode::kSalvage : io::ReadMode::kStrict;
   if (action == "info") return Info(file, json, mode);
   if (action == "dump") return Dump(file, mode);
-  if (action == "export") return Export(file, csv, json, mode);
+  if (action == "export") return Export(file, csv, json, mcap, mode);
   if (action == "verify") return Verify(file);
   if (action == "diff") {
     if (other.empty()) throw cli::UsageError("diff needs two recordings");
