@@ -24,8 +24,28 @@ for p in "${PACKAGES[@]}"; do
   fi
 done
 
+# Test-only Node packages: tests/mcap reads `vigil record export --mcap` files with @mcap/core,
+# MCAP's own reader (README, "Recordings in Foxglove"); nothing vigil builds or runs needs them.
+# `npm ci` installs exactly tests/mcap/package-lock.json into tests/mcap/node_modules.
+install_test_node_modules() {
+  local dir="tests/mcap"
+  if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
+    echo "setup: node/npm not found: the MCAP reader test (McapExport.McapCore*) will be skipped"
+    return 0
+  fi
+  if (cd "$dir" && npm ls --depth=0 >/dev/null 2>&1); then
+    echo "setup: $dir/node_modules is installed (test-only @mcap/core, protobufjs)"
+    return 0
+  fi
+  echo "setup: npm ci in $dir (test-only @mcap/core, protobufjs)"
+  (cd "$dir" && npm ci --no-audit --no-fund --loglevel=error) ||
+    { echo "setup: npm ci failed in $dir (no network to the npm registry?)" >&2; exit 1; }
+}
+cd "$(dirname "$0")/.."
+
 if [ ${#missing[@]} -eq 0 ]; then
   echo "setup: all ${#PACKAGES[@]} packages are installed"
+  install_test_node_modules
   exit 0
 fi
 
@@ -48,4 +68,5 @@ if ! $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"; then
   echo "setup: apt-get install failed for: ${missing[*]}" >&2
   exit 1
 fi
+install_test_node_modules
 echo "setup: done"
