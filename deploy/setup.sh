@@ -25,7 +25,7 @@ for p in "${PACKAGES[@]}"; do
 done
 
 # Test-only Node packages: tests/mcap reads `vigil record export --mcap` files with @mcap/core,
-# MCAP's own reader (README, "Recordings in Foxglove"); nothing vigil builds or runs needs them.
+# MCAP's own reader (README, "Libraries"); nothing vigil builds or runs needs them.
 # `npm ci` installs exactly tests/mcap/package-lock.json into tests/mcap/node_modules.
 install_test_node_modules() {
   local dir="tests/mcap"
@@ -38,8 +38,10 @@ install_test_node_modules() {
     return 0
   fi
   echo "setup: npm ci in $dir (test-only @mcap/core, protobufjs)"
+  # Not fatal: the main job needs none of it; the test says it is skipped and why.
   (cd "$dir" && npm ci --no-audit --no-fund --loglevel=error) ||
-    { echo "setup: npm ci failed in $dir (no network to the npm registry?)" >&2; exit 1; }
+    echo "setup: npm ci failed in $dir (no network to the npm registry?): the MCAP reader test" \
+      "(McapExport.McapCore*) will be skipped" >&2
 }
 cd "$(dirname "$0")/.."
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -115,6 +116,13 @@ json Entity(std::uint64_t ns, const std::string& id) {
   return e;
 }
 
+/// A number for a label: 4 significant digits ("12.5", not "12.500000").
+std::string Short(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
 std::string EventText(const pb::MissionEventPb& e) {
   static const char* kinds[] = {
       "visit",         "refuel",           "deadline missed",    "out of fuel",
@@ -122,8 +130,8 @@ std::string EventText(const pb::MissionEventPb& e) {
   std::string s = e.kind() < 8 ? kinds[e.kind()] : "event " + std::to_string(e.kind());
   s += ": agent " + std::to_string(e.agent());
   if (e.node() >= 0) s += ", node " + std::to_string(e.node());
-  if (e.value() != 0) s += ", value " + std::to_string(e.value());
-  if (e.slack() != 0) s += ", slack " + std::to_string(e.slack());
+  if (e.value() != 0) s += ", value " + Short(e.value());
+  if (e.slack() != 0) s += ", slack " + Short(e.slack());
   if (!e.text().empty()) s += " (" + e.text() + ")";
   return s;
 }
@@ -212,11 +220,11 @@ std::string FoxgloveScene::SceneUpdateJson(std::uint64_t time_ns) const {
       const double slack = world_.slack(i);
       const double f = std::clamp(slack / s.deadline(), 0.0, 1.0);
       color = slack < 0 ? Color(0.3, 0, 0) : Color(1 - f, f, 0);  // green -> red; dark: missed
-      label += slack < 0 ? " MISSED" : " slack " + std::to_string(static_cast<int>(slack));
+      label += slack < 0 ? " MISSED" : " slack " + Short(slack);
     }
     e["cubes"].push_back(Shape(s.position().x(), s.position().y(), 0, size_, color));
     e["texts"].push_back(Label(s.position().x(), s.position().y(), size_, label));
-    e["metadata"].push_back({{"key", "deadline"}, {"value", std::to_string(s.deadline())}});
+    e["metadata"].push_back({{"key", "deadline"}, {"value", Short(s.deadline())}});
     entities.push_back(e);
   }
   for (const auto& d : scenario_.depots()) {
@@ -226,8 +234,8 @@ std::string FoxgloveScene::SceneUpdateJson(std::uint64_t time_ns) const {
     c["bottom_scale"] = 1.0, c["top_scale"] = 1.0;
     e["cylinders"].push_back(c);
     const std::string name = d.name().empty() ? (d.is_base() ? "base" : "depot") : d.name();
-    e["texts"].push_back(Label(d.position().x(), d.position().y(), size_ * 1.5,
-                               name + " @" + std::to_string(d.price())));
+    e["texts"].push_back(
+        Label(d.position().x(), d.position().y(), size_ * 1.5, name + " @" + Short(d.price())));
     entities.push_back(e);
   }
   for (const auto& [id, a] : agents_) {
@@ -236,7 +244,7 @@ std::string FoxgloveScene::SceneUpdateJson(std::uint64_t time_ns) const {
                                  a.out_of_fuel() ? Color(0.4, 0.4, 0.4) : Color(1, 0.6, 0)));
     std::string label = "agent " + std::to_string(id);
     if (a.destination() >= 0) label += " -> " + std::to_string(a.destination());
-    label += " fuel " + std::to_string(static_cast<int>(a.fuel()));
+    label += " fuel " + Short(a.fuel());
     e["texts"].push_back(Label(a.x(), a.y(), size_ * 2, label));
     entities.push_back(e);
   }
