@@ -144,6 +144,13 @@ TEST(McapExport, ARecordingWithoutSchemasIsRefusedAndAnOlderFileStays) {
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.err.find(cut), std::string::npos) << r.err;
   EXPECT_EQ(test::ReadTextFile(dir.File("old.mcap")), "older export");
+  // Exporting over the recording itself is refused before anything is written.
+  const auto size = std::filesystem::file_size(dir.File("run.vrec"));
+  const auto self = test::RunVigil(
+      {"record", "export", dir.File("run.vrec"), "--mcap", dir.path() + "/./run.vrec"});
+  EXPECT_EQ(self.exit_code, 2) << self.err;
+  EXPECT_NE(self.err.find("overwrite"), std::string::npos) << self.err;
+  EXPECT_EQ(std::filesystem::file_size(dir.File("run.vrec")), size);
 }
 
 }  // namespace

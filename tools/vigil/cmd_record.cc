@@ -1,6 +1,7 @@
 // `vigil record info|dump|export|diff|verify`: read .vrec recordings (services/io/recording.h).
 #include <google/protobuf/util/json_util.h>
 
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 
@@ -91,6 +92,11 @@ int Export(const std::string& path, const std::string& csv, const std::string& j
            const std::string& mcap, io::ReadMode mode) {
   if (csv.empty() && json.empty() && mcap.empty())
     throw cli::UsageError("export needs --csv FILE, --json FILE or --mcap FILE");
+  for (const auto* out : {&csv, &json, &mcap}) {
+    std::error_code ec;
+    if (!out->empty() && std::filesystem::equivalent(path, *out, ec))
+      throw cli::UsageError("export would overwrite the recording " + path + " with " + *out);
+  }
   const auto rec = io::ReadRecording(path, mode);
   if (!mcap.empty()) {
     io::McapExportSummary m;
