@@ -47,7 +47,8 @@ std::string Frame(Op op, const std::string& content) {
 }
 }  // namespace
 
-McapWriter::McapWriter(std::string profile, std::string library, std::size_t chunk_bytes)
+McapWriter::McapWriter(const std::string& profile, const std::string& library,
+                       std::size_t chunk_bytes)
     : chunk_bytes_(chunk_bytes) {
   out_.assign(kMagic, kMagicSize);
   std::string h;

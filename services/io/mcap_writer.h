@@ -22,7 +22,8 @@ class McapWriter {
  public:
   /// `profile` and `library` go into the Header record. A chunk is closed once its records
   /// reach `chunk_bytes` (at least one message per chunk).
-  McapWriter(std::string profile, std::string library, std::size_t chunk_bytes = 1 << 20);
+  McapWriter(const std::string& profile, const std::string& library,
+             std::size_t chunk_bytes = 1 << 20);
 
   /// Registers a schema; returns its id (1, 2, ...). `encoding` is e.g. "protobuf" or
   /// "jsonschema"; `data` the schema itself (a serialized FileDescriptorSet, a JSON Schema).
