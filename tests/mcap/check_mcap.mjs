@@ -6,6 +6,7 @@
 // - the stream reader (every record in file order, chunk CRCs checked): its message count;
 // - the data-section CRC in Data End, recomputed here (Node's zlib.crc32 from Node 20.15 on,
 //   else the CRC-32 package @mcap/core itself uses);
+// - every message decoded (Protobuf from its schema, JSON against its schema's property names);
 // - the first message on SAMPLE_TOPIC decoded with protobufjs from the FileDescriptorSet its
 //   schema carries, and the entity count of the first foxglove.SceneUpdate.
 // Any failure is an exception: a message on stderr and a non-zero exit.
@@ -43,6 +44,17 @@ const out = {
   },
 };
 
+// Every message decodes: Protobuf ones with the type from their schema's FileDescriptorSet, JSON
+// ones as JSON whose keys (top level and entities) are all properties of their JSON Schema.
+const types = new Map(), jsonSchemas = new Map();
+for (const [id, s] of reader.schemasById) {
+  if (s.encoding === "protobuf") types.set(id, protobuf.Root.fromDescriptor(s.data).lookupType(s.name));
+  if (s.encoding === "jsonschema") jsonSchemas.set(id, JSON.parse(Buffer.from(s.data).toString("utf8")));
+}
+const unknownKeys = (obj, schema) => Object.keys(obj).filter((k) => !(k in schema.properties));
+let decoded = 0;
+const badKeys = new Set();
+
 const perTopic = {};
 const logTimes = [];
 let sample, scene;
@@ -50,6 +62,17 @@ for await (const m of reader.readMessages()) {
   const channel = reader.channelsById.get(m.channelId);
   perTopic[channel.topic] = (perTopic[channel.topic] ?? 0) + 1;
   logTimes.push(m.logTime);
+  if (types.has(channel.schemaId)) {
+    types.get(channel.schemaId).decode(m.data);
+    ++decoded;
+  } else {
+    const schema = jsonSchemas.get(channel.schemaId);
+    const obj = JSON.parse(Buffer.from(m.data).toString("utf8"));
+    for (const k of unknownKeys(obj, schema)) badKeys.add(`${channel.topic}: ${k}`);
+    for (const e of obj.entities ?? [])
+      for (const k of unknownKeys(e, schema.properties.entities.items)) badKeys.add(`${channel.topic}: entity.${k}`);
+    ++decoded;
+  }
   if (!sample && channel.topic === sampleTopic) {
     const schema = reader.schemasById.get(channel.schemaId);
     const root = protobuf.Root.fromDescriptor(schema.data);
@@ -66,6 +89,8 @@ for await (const m of reader.readMessages()) {
     scene = JSON.parse(Buffer.from(m.data).toString("utf8")).entities.length;
 }
 out.messages = logTimes.length;
+out.decoded = decoded;
+out.keys_not_in_schema = [...badKeys];
 out.per_topic = perTopic;
 out.sample = sample ?? null;
 out.scene_entities = scene ?? 0;

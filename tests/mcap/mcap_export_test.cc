@@ -13,6 +13,7 @@
 #include "services/io/input_error.h"
 #include "services/io/mcap_export.h"
 #include "services/io/recording.h"
+#include "sim/msg/clock.h"
 #include "tests/support/test_support.h"
 
 namespace vigil {
@@ -51,7 +52,7 @@ TEST(McapExport, McapCoreReadsTheExportOfARunAsTheRecordingAndDumpSayIt) {
 
   const auto rec = io::ReadRecording(vrec);
   std::set<std::string> topics, schemas = {"foxglove.Log", "foxglove.SceneUpdate"};
-  std::map<std::string, std::uint64_t> per_topic;
+  std::map<std::string, std::uint64_t> per_topic, per_channel;  // payload field; MCAP topic
   std::set<std::uint64_t> steps_with_agents;
   for (const auto& r : rec.records) {
     const auto* field = r.GetReflection()->GetOneofFieldDescriptor(
@@ -59,6 +60,7 @@ TEST(McapExport, McapCoreReadsTheExportOfARunAsTheRecordingAndDumpSayIt) {
     ASSERT_NE(field, nullptr);
     schemas.insert(field->message_type()->full_name());
     ++per_topic[field->name()];
+    ++per_channel[std::string("/vigil/") + sim::TopicName(static_cast<sim::Topic>(r.topic()))];
     if (r.has_agent_state()) steps_with_agents.insert(r.step());
   }
   const std::size_t n_topics = per_topic.size();
@@ -71,8 +73,10 @@ TEST(McapExport, McapCoreReadsTheExportOfARunAsTheRecordingAndDumpSayIt) {
   EXPECT_EQ(j["messages"], expected);
   EXPECT_EQ(j["statistics"]["message_count"], expected);
   EXPECT_EQ(j["stream_messages"], expected);
+  for (const auto& [topic, n] : per_channel) EXPECT_EQ(j["per_topic"][topic], n) << topic;
   EXPECT_EQ(j["per_topic"]["/vigil/AgentState"], per_topic["agent_state"]);
-  EXPECT_EQ(j["per_topic"]["/vigil/StepDone"], per_topic["step_done"]);
+  EXPECT_EQ(j["decoded"], expected) << "every message decodes with its schema";
+  EXPECT_EQ(j["keys_not_in_schema"].size(), 0u) << j["keys_not_in_schema"].dump();
   EXPECT_EQ(j["per_topic"]["/foxglove/scene"], steps_with_agents.size());
   EXPECT_EQ(j["chunks"], j["statistics"]["chunk_count"]);
   EXPECT_GE(j["chunks"].get<int>(), 1);
