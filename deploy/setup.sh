@@ -31,6 +31,15 @@ done
 install_test_node_modules() {
   local dir="tests/mcap"
   if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
+    # A machine without Node gets Debian's (a NodeSource node, where present, is left alone:
+    # Debian's npm conflicts with it).
+    local sudo=""
+    [ "$(id -u)" -ne 0 ] && command -v sudo >/dev/null 2>&1 && sudo="sudo"
+    echo "setup: installing Debian's nodejs and npm (test-only: the MCAP reader test)"
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends nodejs npm \
+      >/dev/null || true
+  fi
+  if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
     echo "setup: node/npm not found: the MCAP reader test (McapExport.McapCore*) will be skipped"
     return 0
   fi
