@@ -10,9 +10,130 @@
 namespace vigil::visitation {
 namespace {
 
-/// Dead states compared per new state (newest first). Skipping older ones only weakens pruning
-/// (never the answer) and keeps each check bounded when millions of states are dead.
-constexpr std::size_t kDeadScan = 1024;
+/// The dead slack vectors of one position, indexed for the query "does some dead d satisfy
+/// d >= y componentwise" (y is then dead too: monotonicity of (3.6)-(3.7), exact_search.h).
+/// Every dead state is compared (no scan window), so dominance pruning is complete.
+///
+/// Index: new vectors go to a small unindexed buffer; a full buffer is merged with the static
+/// k-d trees of at most its size into one new tree (the logarithmic method: each vector is
+/// rebuilt O(log N) times). Each tree node keeps the componentwise minimum and maximum of its
+/// vectors: a query skips a node whose maximum does not dominate y and answers at once at a node
+/// whose minimum does, so most queries open a few nodes instead of scanning every dead state.
+class DeadSet {
+ public:
+  explicit DeadSet(int n) : n_(static_cast<std::size_t>(n)) {}
+
+  /// Some stored vector d has d >= y componentwise.
+  bool Dominates(const double* y) const {
+    for (std::size_t v = buffer_.size() / n_; v-- > 0;) {  // newest first
+      if (Geq(&buffer_[v * n_], y)) return true;
+    }
+    for (std::size_t t = trees_.size(); t-- > 0;) {  // smallest (newest) tree first
+      if (Query(trees_[t], 0, y)) return true;
+    }
+    return false;
+  }
+
+  /// Adds d. (No stored vector dominates it: it was not dominated when it was expanded, and the
+  /// only states that died meanwhile are its descendants, one of which dominating it at the same
+  /// position would have closed a cycle.)
+  void Insert(const double* d) {
+    buffer_.insert(buffer_.end(), d, d + n_);
+    if (buffer_.size() < kBuffer * n_) return;
+    std::vector<double> points = std::move(buffer_);
+    buffer_.clear();
+    // Trees are kept in decreasing size: merge the trailing ones no larger than the batch.
+    while (!trees_.empty() && trees_.back().points.size() <= points.size()) {
+      const auto& p = trees_.back().points;
+      points.insert(points.end(), p.begin(), p.end());
+      trees_.pop_back();
+    }
+    trees_.push_back(Build(std::move(points)));
+  }
+
+ private:
+  static constexpr std::size_t kBuffer = 32;  ///< unindexed vectors before a merge
+  static constexpr std::size_t kLeaf = 8;     ///< vectors per k-d tree leaf
+
+  struct Node {
+    std::size_t begin = 0, end = 0;   ///< vectors [begin, end) of the tree's point array
+    std::size_t left = 0, right = 0;  ///< children (0 = leaf; the root is node 0)
+  };
+  struct Tree {
+    std::vector<double> points;  ///< flat, in k-d order
+    std::vector<Node> nodes;
+    std::vector<double> lo, hi;  ///< per node: componentwise min and max, flat
+  };
+
+  bool Geq(const double* a, const double* b) const {
+    for (std::size_t j = 0; j < n_; ++j) {
+      if (a[j] < b[j]) return false;
+    }
+    return true;
+  }
+
+  bool Query(const Tree& t, std::size_t k, const double* y) const {
+    if (!Geq(&t.hi[k * n_], y)) return false;
+    if (Geq(&t.lo[k * n_], y)) return true;
+    const Node& node = t.nodes[k];
+    if (node.left == 0) {
+      for (std::size_t v = node.begin; v < node.end; ++v) {
+        if (Geq(&t.points[v * n_], y)) return true;
+      }
+      return false;
+    }
+    return Query(t, node.right, y) || Query(t, node.left, y);
+  }
+
+  Tree Build(std::vector<double> flat) const {
+    Tree t;
+    const std::size_t count = flat.size() / n_;
+    std::vector<std::size_t> order(count);
+    for (std::size_t i = 0; i < count; ++i) order[i] = i;
+    t.nodes.reserve(2 * count / kLeaf + 1);
+    BuildNode(flat, order, 0, count, t);
+    t.points.resize(flat.size());
+    for (std::size_t i = 0; i < count; ++i)
+      std::copy_n(&flat[order[i] * n_], n_, &t.points[i * n_]);
+    return t;
+  }
+
+  /// Builds the node of order[begin, end) (indices into `flat`) and returns its number.
+  std::size_t BuildNode(const std::vector<double>& flat, std::vector<std::size_t>& order,
+                        std::size_t begin, std::size_t end, Tree& t) const {
+    const std::size_t k = t.nodes.size();
+    t.nodes.push_back({begin, end, 0, 0});
+    t.lo.insert(t.lo.end(), &flat[order[begin] * n_], &flat[order[begin] * n_] + n_);
+    t.hi.insert(t.hi.end(), &flat[order[begin] * n_], &flat[order[begin] * n_] + n_);
+    for (std::size_t i = begin + 1; i < end; ++i) {
+      for (std::size_t j = 0; j < n_; ++j) {
+        const double v = flat[order[i] * n_ + j];
+        t.lo[k * n_ + j] = std::min(t.lo[k * n_ + j], v);
+        t.hi[k * n_ + j] = std::max(t.hi[k * n_ + j], v);
+      }
+    }
+    if (end - begin <= kLeaf) return k;
+    std::size_t dim = 0;  // split the widest coordinate at its median
+    for (std::size_t j = 1; j < n_; ++j) {
+      if (t.hi[k * n_ + j] - t.lo[k * n_ + j] > t.hi[k * n_ + dim] - t.lo[k * n_ + dim]) dim = j;
+    }
+    const std::size_t mid = begin + (end - begin) / 2;
+    std::nth_element(
+        order.begin() + static_cast<std::ptrdiff_t>(begin),
+        order.begin() + static_cast<std::ptrdiff_t>(mid),
+        order.begin() + static_cast<std::ptrdiff_t>(end),
+        [&](std::size_t a, std::size_t b) { return flat[a * n_ + dim] < flat[b * n_ + dim]; });
+    const std::size_t left = BuildNode(flat, order, begin, mid, t);
+    const std::size_t right = BuildNode(flat, order, mid, end, t);
+    t.nodes[k].left = left;
+    t.nodes[k].right = right;
+    return k;
+  }
+
+  std::size_t n_;
+  std::vector<double> buffer_;  ///< Unindexed dead vectors, flat, oldest first.
+  std::vector<Tree> trees_;     ///< Static k-d trees, largest (oldest) first.
+};
 
 struct Frame {
   int at = 0;
@@ -30,7 +151,7 @@ class Search {
         t_(p.TravelTimes()),
         stop_(stop),
         progress_(progress),
-        dead_(static_cast<std::size_t>(n_)) {}
+        dead_(static_cast<std::size_t>(n_), DeadSet(n_)) {}
 
   /// Returns the cycle segment (destinations, ending where it starts) or empty.
   std::vector<int> Run(int start, SolverStats& stats, bool& exhausted) {
@@ -44,9 +165,7 @@ class Search {
       }
       Frame& f = frames_.back();
       if (f.next == f.children.size()) {  // every child explored: no infinite path from here
-        const double* xs = &store_[f.offset];
-        auto& d = dead_[Idx(f.at)];
-        d.insert(d.end(), xs, xs + n_);
+        dead_[Idx(f.at)].Insert(&store_[f.offset]);
         store_.resize(f.offset);
         frames_.pop_back();
         continue;
@@ -118,16 +237,7 @@ class Search {
     return true;
   }
 
-  bool DominatedByDead(int at, const double* y) const {
-    const auto& d = dead_[Idx(at)];
-    const std::size_t stride = Idx(n_);
-    const std::size_t count = d.size() / stride;
-    const std::size_t scan = std::min(count, kDeadScan);
-    for (std::size_t i = 0; i < scan; ++i) {  // newest first
-      if (Dominates(&d[(count - 1 - i) * stride], y)) return true;
-    }
-    return false;
-  }
+  bool DominatedByDead(int at, const double* y) const { return dead_[Idx(at)].Dominates(y); }
 
   void Push(int at, int move, const double* x) {
     Frame f;
@@ -149,8 +259,8 @@ class Search {
   const StopCondition& stop_;
   const ProgressFn& progress_;
   std::vector<Frame> frames_;
-  std::vector<double> store_;              ///< Slack vectors of the frames, flat.
-  std::vector<std::vector<double>> dead_;  ///< Per position: dead slack vectors, flat.
+  std::vector<double> store_;  ///< Slack vectors of the frames, flat.
+  std::vector<DeadSet> dead_;  ///< Per position: the dead slack vectors.
   std::vector<double> scratch_;
 };
 

@@ -74,4 +74,17 @@ void BM_VisitationExact(benchmark::State& state) {
 }
 BENCHMARK(BM_VisitationExact)->DenseRange(4, 10)->Unit(benchmark::kMillisecond);
 
+/// Instances near the feasibility boundary (deadlines 0.4-1.4 x n x mean travel time), one per
+/// iteration: Arg = seed, n = 9. Seed 1 is the instance that was undecided after 25 s with the
+/// 1024-state scan window (docs/measurements.md, "Solvers"); it is infeasible.
+void BM_VisitationExactHard(benchmark::State& state) {
+  const auto seed = static_cast<std::uint64_t>(state.range(0));
+  const VisitationProblem p = RandomVisitationProblem(seed, 9, 0.4, 1.4);
+  VisitationResult r;
+  for (auto _ : state) r = Solve(p, {.method = VisitationMethod::kExact});
+  state.counters["states"] = static_cast<double>(r.stats.nodes_expanded);
+  state.counters["feasible"] = r.status == SolveStatus::kOptimal;
+}
+BENCHMARK(BM_VisitationExactHard)->Arg(1)->Arg(4)->Iterations(1)->Unit(benchmark::kMillisecond);
+
 }  // namespace
