@@ -309,6 +309,54 @@ void PlacementEvaluator::Incremental::Remove(int agent, int l) {
   cost_ += Local(l) - before;
 }
 
+double PlacementEvaluator::MinMarginal(int agent) const {
+  // Without the term table (large m 2^g) the scan would cost more than it saves: no bound.
+  if (term_.empty()) return -std::numeric_limits<double>::infinity();
+  const std::uint32_t bit = 1u << agent;
+  const std::uint32_t masks = 1u << g_;
+  double low = std::numeric_limits<double>::infinity();
+  if (problem_.objective != Objective::kPenalty) {
+    for (int l = 0; l < m_; ++l) {
+      for (std::uint32_t s = 0; s < masks; ++s) {
+        if (s & bit) continue;
+        low = std::min(low, Term(l, s | bit) - (s ? Term(l, s) : 0.0));
+      }
+    }
+    return low;
+  }
+  // Penalty: the largest error factor of each node under a mask without `agent` (0 = uncovered).
+  std::vector<double> node_factor(static_cast<std::size_t>(n_), 0.0);
+  for (int i = 0; i < n_; ++i) {
+    for (std::uint32_t s = 1; s < masks; ++s) {
+      if (!(s & bit)) {
+        node_factor[static_cast<std::size_t>(i)] =
+            std::max(node_factor[static_cast<std::size_t>(i)], Term(i, s));
+      }
+    }
+  }
+  for (int l = 0; l < m_; ++l) {
+    const Location& loc = locations_[static_cast<std::size_t>(l)];
+    const int i = loc.from;
+    const double pi = pi_(i), t = out_weight_[static_cast<std::size_t>(i)];
+    if (loc.IsNode()) {
+      // Uncovered -> covered: pi (f (t - co) - t) >= -pi t; covered: (f' - f) pi (t - co).
+      low = std::min(low, -pi * t);
+      for (std::uint32_t s = 1; s < masks; ++s) {
+        if (!(s & bit))
+          low = std::min(low, std::min(0.0, (Term(l, s | bit) - Term(l, s)) * pi * t));
+      }
+    } else {
+      const double w = edge_weight_[static_cast<std::size_t>(l)];
+      // Uncovered edge: its factor 1 -> f, and w leaves its covered source node's uncovered part.
+      low = std::min(low, (Term(l, bit) - 1.0 - node_factor[static_cast<std::size_t>(i)]) * pi * w);
+      for (std::uint32_t s = 1; s < masks; ++s) {
+        if (!(s & bit)) low = std::min(low, (Term(l, s | bit) - Term(l, s)) * pi * w);
+      }
+    }
+  }
+  return low;
+}
+
 double PlacementEvaluator::Information(std::span<const int> assignment) const {
   const Gathered c = Gather(assignment);
   double info = 0.0;

@@ -98,6 +98,13 @@ class PlacementEvaluator {
   /// ordered by location index.
   std::vector<std::pair<int, std::uint32_t>> Covered(std::span<const int> assignment) const;
 
+  /// A lower bound on the change of Cost() when `agent` is added at any location to any placement
+  /// of other agents (the step of Incremental::Add): the exhaustive search's bound for the agents
+  /// not yet placed (solver.cc). Cost is base + Σ of per-location changes (4.34)/(4.38), and for
+  /// (4.42) each step changes one location's term and its source node's, linearly in the node's
+  /// covered out-weight, so the minimum over masks and that weight's range [0, T_i] is a bound.
+  double MinMarginal(int agent) const;
+
   /// Running cost of a placement built one agent at a time (the exhaustive search's inner loop:
   /// O(1) per step instead of Cost()'s O(g^2)). Sums drift by rounding; callers re-check
   /// candidates with Cost().

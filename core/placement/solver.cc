@@ -71,13 +71,42 @@ struct Exhaustive {
       inc.Add(j, l);
       ++used[static_cast<std::size_t>(l)];
       if (j + 1 < g) {
-        Visit(j + 1);
+        if (Hopeless(j + 1)) {
+          Skip(j + 1);
+        } else {
+          Visit(j + 1);
+        }
       } else {
         Leaf();
       }
       --used[static_cast<std::size_t>(l)];
       inc.Remove(j, l);
     }
+  }
+
+  /// Every completion of the current partial placement (agents [0, j) placed) would be pruned
+  /// by Leaf(): its incremental cost is at least cost + Σ_{a >= j} MinMarginal(a) =: lb, and
+  /// approx - best - 1e-9 max(1, |approx|) increases with approx, so lb > best + 1e-9 max(1, |lb|)
+  /// prunes them all (twice that margin covers the rounding of the incremental sums).
+  bool Hopeless(int j) const {
+    if (r.assignment.empty()) return false;
+    const double lb = inc.cost() + rest[static_cast<std::size_t>(j)];
+    return lb > r.cost + 2e-9 * std::max({1.0, std::abs(lb), std::abs(r.cost)});
+  }
+
+  /// Counts the leaves below agents [0, j) as evaluated and pruned, without visiting them.
+  void Skip(int j) {
+    const int g = ev.num_agents(), m = ev.num_locations();
+    const bool coloc = ev.problem().allow_colocation;
+    std::uint64_t leaves = 1;
+    for (int k = j; k < g; ++k) leaves *= static_cast<std::uint64_t>(coloc ? m : m - k);
+    r.stats.nodes_expanded += leaves;
+    r.stats.nodes_pruned += leaves;
+    const std::uint64_t batches = (unbilled + leaves) / 256 - unbilled / 256;
+    const std::uint64_t reports = (unbilled + leaves) / 4096 - unbilled / 4096;
+    unbilled += leaves;
+    if (batches > 0 && stop.Charge(256 * batches)) stopped = true;
+    if (progress && reports > 0) progress({r.stats.nodes_expanded, 0});
   }
 
   void Leaf() {
@@ -107,7 +136,8 @@ struct Exhaustive {
     if (progress && (unbilled & 4095u) == 0) progress({r.stats.nodes_expanded, 0});
   }
   std::uint64_t unbilled = 0;
-  double info = 0.0;  // Fisher information of r.assignment
+  double info = 0.0;         // Fisher information of r.assignment
+  std::vector<double> rest;  // rest[j] = Σ_{a >= j} MinMarginal(a): bound of agents j.. unplaced
 };
 
 PlacementResult SolveExhaustive(const PlacementEvaluator& ev, const StopCondition& stop,
@@ -116,6 +146,10 @@ PlacementResult SolveExhaustive(const PlacementEvaluator& ev, const StopConditio
   Exhaustive search{ev, stop, progress, std::max<std::size_t>(1, max_ties_listed)};
   search.a.assign(static_cast<std::size_t>(ev.num_agents()), -1);
   search.used.assign(static_cast<std::size_t>(ev.num_locations()), 0);
+  search.rest.assign(static_cast<std::size_t>(ev.num_agents()) + 1, 0.0);
+  for (int j = ev.num_agents(); j-- > 0;)
+    search.rest[static_cast<std::size_t>(j)] =
+        search.rest[static_cast<std::size_t>(j) + 1] + ev.MinMarginal(j);
   // A condition that fired before the start stops at once (the search polls in batches).
   search.stopped = stop.ShouldStop();
   if (!search.stopped) search.Visit(0);

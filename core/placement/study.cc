@@ -151,6 +151,10 @@ StudyRun RunStudyInstance(const StudyConfig& config, std::uint64_t seed, std::ui
   for (std::size_t k = 0; k < graph.edges.size(); ++k)
     edge_index[static_cast<std::size_t>(graph.edges[k].from * n + graph.edges[k].to)] =
         static_cast<int>(k);
+  // The out-edges of each node in the order of graph.edges (the order the draw accumulates in).
+  std::vector<std::vector<std::size_t>> out_edges(static_cast<std::size_t>(n));
+  for (std::size_t k = 0; k < graph.edges.size(); ++k)
+    out_edges[static_cast<std::size_t>(graph.edges[k].from)].push_back(k);
   const auto steps = static_cast<std::size_t>(config.walk_steps);
   std::vector<int> path(steps + 1), edge_loc(steps);
   std::vector<double> node_time(steps + 1), edge_mid(steps);
@@ -170,8 +174,8 @@ StudyRun RunStudyInstance(const StudyConfig& config, std::uint64_t seed, std::ui
     u = Uniform01(rng);
     acc = 0.0;
     const GraphEdge* chosen = &graph.edges.front();  // replaced: every node has an out-edge
-    for (const auto& e : graph.edges) {
-      if (e.from != cur) continue;
+    for (const std::size_t k : out_edges[static_cast<std::size_t>(cur)]) {
+      const GraphEdge& e = graph.edges[k];
       chosen = &e;
       acc += e.probability;
       if (u < acc) break;
@@ -185,9 +189,18 @@ StudyRun RunStudyInstance(const StudyConfig& config, std::uint64_t seed, std::ui
   }
   const std::vector<double> recurrence = LocationRecurrenceTimes(graph);
   const std::uint64_t key = DeriveSeed(seed, run) ^ 0x5bd1e9955bd1e995ULL;
-  for (std::size_t s = 0; s < 3; ++s)
-    out.walk[s] =
-        Walk(*ev[s], out.placement[s], path, node_time, edge_mid, edge_loc, recurrence, key);
+  // A walk depends on the placement only through its covered locations and their agent sets
+  // (the three evaluators share every datum but the objective): equal sets, equal metrics.
+  std::array<std::vector<std::pair<int, std::uint32_t>>, 3> covered;
+  for (std::size_t s = 0; s < 3; ++s) {
+    covered[s] = ev[s]->Covered(out.placement[s]);
+    std::size_t same = s;
+    for (std::size_t e = 0; e < s && same == s; ++e)
+      if (covered[e] == covered[s]) same = e;
+    out.walk[s] = same < s ? out.walk[same]
+                           : Walk(*ev[s], out.placement[s], path, node_time, edge_mid, edge_loc,
+                                  recurrence, key);
+  }
   out.winner = {MinimumOf({out.walk[0].false_alarm_rate, out.walk[1].false_alarm_rate,
                            out.walk[2].false_alarm_rate}),
                 MinimumOf({out.walk[0].miss_rate, out.walk[1].miss_rate, out.walk[2].miss_rate}),
