@@ -21,6 +21,7 @@ Validation SolverOptions::Validate() const {
   if (global_evaluations < 1)
     return FieldError{"solver.global_evaluations", "an integer >= 1",
                       std::to_string(global_evaluations)};
+  if (refine < 1) return FieldError{"solver.refine", "an integer >= 1", std::to_string(refine)};
   if (max_evaluations < 10)
     return FieldError{"solver.max_evaluations", "an integer >= 10",
                       std::to_string(max_evaluations)};
@@ -114,6 +115,29 @@ StartOutcome Local(const Transcription& tr, const SolverOptions& o, const StopCo
 
 }  // namespace
 
+int CoarseGrid(int grid) {
+  for (int d = std::min(grid - 1, std::max(2, grid / 4)); d >= 1; --d) {
+    if (grid % d == 0) return d;
+  }
+  return grid;
+}
+
+std::vector<double> Refine(const Transcription& coarse, const Transcription& fine,
+                           const std::vector<double>& x) {
+  const int f = fine.grid() / coarse.grid();
+  std::vector<double> y(static_cast<std::size_t>(fine.size()));
+  for (int p = 0; p < fine.phases(); ++p)
+    y[static_cast<std::size_t>(fine.DurationIndex(p))] =
+        x[static_cast<std::size_t>(coarse.DurationIndex(p))];
+  for (int k = 0; k < fine.phases() * fine.grid(); ++k)
+    y[static_cast<std::size_t>(fine.CarrierHeadingIndex(k))] =
+        x[static_cast<std::size_t>(coarse.CarrierHeadingIndex(k / f))];
+  for (int k = 0; k < fine.grid(); ++k)
+    y[static_cast<std::size_t>(fine.PassengerHeadingIndex(k))] =
+        x[static_cast<std::size_t>(coarse.PassengerHeadingIndex(k / f))];
+  return y;
+}
+
 std::vector<double> RandomStart(const Transcription& tr, std::uint64_t seed, std::uint64_t start) {
   Rng rng = MakeRng(seed, start);
   std::vector<double> x(static_cast<std::size_t>(tr.size()), 0.0);
@@ -144,8 +168,10 @@ std::vector<double> RandomStart(const Transcription& tr, std::uint64_t seed, std
   return x;
 }
 
-MarsupialResult Solve(const MarsupialProblem& problem, const SolverOptions& options,
-                      const StopCondition& stop, const ProgressFn& progress) {
+namespace {
+
+MarsupialResult SolveOnce(const MarsupialProblem& problem, const SolverOptions& options,
+                          const StopCondition& stop, const ProgressFn& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   MarsupialResult r;
   r.global_stage_cost = std::numeric_limits<double>::infinity();
@@ -155,7 +181,6 @@ MarsupialResult Solve(const MarsupialProblem& problem, const SolverOptions& opti
   std::uint64_t evaluations = 0;
   bool stopped = false;
   auto consider = [&](const StartOutcome& s, const std::vector<double>& x) {
-    evaluations += static_cast<std::uint64_t>(s.evaluations);
     if (s.feasible && s.cost < best) {
       best = s.cost;
       r.x = x;
@@ -167,21 +192,63 @@ MarsupialResult Solve(const MarsupialProblem& problem, const SolverOptions& opti
         Local(tr, options, stop, nlopt::GN_ISRES, options.global_evaluations, &x);
     evaluations += static_cast<std::uint64_t>(g.evaluations);
     const StartOutcome s = Local(tr, options, stop, nlopt::LD_SLSQP, options.max_evaluations, &x);
+    evaluations += static_cast<std::uint64_t>(s.evaluations);
     r.global_stage_cost = s.feasible ? s.cost : std::numeric_limits<double>::infinity();
     consider(s, x);
   }
+  const int coarse_grid = options.coarse_to_fine ? CoarseGrid(options.grid) : options.grid;
+  const Transcription coarse(problem, coarse_grid);
+  const bool two_stage = coarse_grid < options.grid;
+  std::vector<std::vector<double>> points;  // each start's end point on the full grid
   for (int i = 0; i < options.starts; ++i) {
     if (stop.ShouldStop()) {
       stopped = true;
       break;
     }
-    std::vector<double> x = RandomStart(tr, options.seed, static_cast<std::uint64_t>(i));
-    const StartOutcome s = Local(tr, options, stop, nlopt::LD_SLSQP, options.max_evaluations, &x);
+    std::vector<double> x = RandomStart(coarse, options.seed, static_cast<std::uint64_t>(i));
+    StartOutcome s = Local(coarse, options, stop, nlopt::LD_SLSQP, options.max_evaluations, &x);
+    evaluations += static_cast<std::uint64_t>(s.evaluations);
+    if (two_stage) {
+      x = Refine(coarse, tr, x);  // the same trajectory: cost and constraints as on `coarse`
+      s.violation = Violation(tr, x);
+      s.feasible = s.feasible && s.violation <= options.feasibility;
+    }
     r.starts.push_back(s);
     if (s.nlopt_code == static_cast<int>(nlopt::FORCED_STOP)) stopped = true;
-    consider(s, x);
+    if (!two_stage) consider(s, x);  // two stages: only points polished on the full grid count
+    points.push_back(std::move(x));
     if (progress) {
       progress({static_cast<std::uint64_t>(i + 1), static_cast<std::uint64_t>(options.starts)});
+    }
+  }
+  if (two_stage && !stopped) {
+    // Polish the best feasible coarse points on the full grid (ties: the lower start first).
+    std::vector<std::size_t> order;
+    for (std::size_t i = 0; i < r.starts.size(); ++i)
+      if (r.starts[i].feasible) order.push_back(i);
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return r.starts[a].cost < r.starts[b].cost;
+    });
+    // At least `refine` polished, and on until one of them is feasible.
+    int polished = 0;
+    for (const std::size_t i : order) {
+      if (polished >= options.refine && !r.x.empty()) break;
+      if (stop.ShouldStop()) {
+        stopped = true;
+        break;
+      }
+      ++polished;
+      std::vector<double> x = points[i];
+      StartOutcome s = Local(tr, options, stop, nlopt::LD_SLSQP, options.max_evaluations, &x);
+      evaluations += static_cast<std::uint64_t>(s.evaluations);
+      if (s.nlopt_code == static_cast<int>(nlopt::FORCED_STOP)) stopped = true;
+      s.evaluations += r.starts[i].evaluations;
+      s.refined = true;
+      r.starts[i].refined = true;
+      if (s.feasible) {
+        r.starts[i] = s;
+        consider(s, x);
+      }
     }
   }
   r.stats.nodes_expanded = evaluations;
@@ -210,6 +277,29 @@ MarsupialResult Solve(const MarsupialProblem& problem, const SolverOptions& opti
   r.stats.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
+}
+
+}  // namespace
+
+MarsupialResult Solve(const MarsupialProblem& problem, const SolverOptions& options,
+                      const StopCondition& stop, const ProgressFn& progress) {
+  MarsupialResult r = SolveOnce(problem, options, stop, progress);
+  const bool two_stage = options.coarse_to_fine && CoarseGrid(options.grid) < options.grid;
+  if (!two_stage || r.status == SolveStatus::kInvalid || r.status == SolveStatus::kStopped ||
+      (r.HasAnswer() && r.conditions.Passed()))
+    return r;
+  // The coarse stage can miss what the full grid finds (a U-turn for recovery, a degenerate
+  // optimum left where the polish found it flat): then every start runs on the full grid, as
+  // without coarse_to_fine, and the coarse stage's work is added to the count.
+  SolverOptions full = options;
+  full.coarse_to_fine = false;
+  MarsupialResult f = SolveOnce(problem, full, stop, progress);
+  f.stats.nodes_expanded += r.stats.nodes_expanded;
+  f.stats.wall_seconds += r.stats.wall_seconds;
+  f.message += " (the coarse-to-fine stage " +
+               std::string(r.HasAnswer() ? "failed the necessary conditions" : "found no answer") +
+               ": every start re-run on the full grid)";
+  return f;
 }
 
 }  // namespace vigil::marsupial

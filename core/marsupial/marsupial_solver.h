@@ -36,18 +36,27 @@ struct SolverOptions {
   double ftol_rel = 1e-13;     ///< SLSQP relative tolerance on J
   double feasibility = 1e-9;   ///< accepted scaled constraint violation
   double agreement = 1e-6;     ///< relative cost gap under which a start "agrees" with the best
+  /// Coarse to fine: the starts run on a coarse grid (the largest divisor of `grid` that is at
+  /// most grid / 4, e.g. 4 for 16, 1 for 4 or 6), where SLSQP's dense step is cheap; every coarse
+  /// point is exactly a point of the fine grid (each coarse heading repeated), and the `refine`
+  /// best feasible ones are polished by SLSQP on the full grid. The plain problem's optimum is
+  /// rectilinear (Theorem 5.2.3), which every grid holds exactly. false = every start on `grid`.
+  bool coarse_to_fine = true;
+  int refine = 2;  ///< coarse points polished on the full grid (coarse_to_fine)
 
   /// Field paths as in marsupial.proto (`solver.starts`, ...).
   Validation Validate() const;
 };
 
-/// What one start ended with.
+/// What one start ended with (with coarse_to_fine: its coarse point on the full grid, or the
+/// polished point if it was refined).
 struct StartOutcome {
   double cost = 0.0;       ///< J (unscaled), +inf if it failed
   double violation = 0.0;  ///< max scaled constraint violation
   bool feasible = false;
   int evaluations = 0;
-  int nlopt_code = 0;  ///< nlopt_result
+  int nlopt_code = 0;    ///< nlopt_result
+  bool refined = false;  ///< polished on the full grid after the coarse stage
 };
 
 struct MarsupialResult : SolveSummary {
@@ -72,6 +81,14 @@ struct MarsupialResult : SolveSummary {
 /// after every start with {starts done, options.starts}.
 MarsupialResult Solve(const MarsupialProblem& problem, const SolverOptions& options,
                       const StopCondition& stop = {}, const ProgressFn& progress = {});
+
+/// The coarse grid of SolverOptions::coarse_to_fine for `grid` (= grid when there is none).
+int CoarseGrid(int grid);
+
+/// The point of the `fine` transcription with the same trajectory as `x` of the `coarse` one
+/// (fine.grid() a multiple of coarse.grid(): each coarse heading repeated).
+std::vector<double> Refine(const Transcription& coarse, const Transcription& fine,
+                           const std::vector<double>& x);
 
 /// A random program point for start `start` (exposed for tests of the gradients).
 std::vector<double> RandomStart(const Transcription& tr, std::uint64_t seed, std::uint64_t start);

@@ -41,4 +41,17 @@ void BM_MarsupialSolveGrid(benchmark::State& state) {
 }
 BENCHMARK(BM_MarsupialSolveGrid)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kMillisecond);
 
+/// `vigil marsupial` defaults (32 starts, grid 16, seed 1) on A1: Arg 1 = coarse to fine (the
+/// default), 0 = every start on the full grid (the solver before coarse_to_fine).
+void BM_MarsupialSolveDefaults(benchmark::State& state) {
+  SolverOptions o;
+  o.coarse_to_fine = state.range(0) == 1;
+  MarsupialResult r;
+  for (auto _ : state) r = Solve(A1(), o);
+  state.counters["agreeing_starts"] = r.agreeing_starts;
+  state.counters["evaluations"] = static_cast<double>(r.stats.nodes_expanded);
+  state.counters["conditions_hold"] = r.conditions.Passed();
+}
+BENCHMARK(BM_MarsupialSolveDefaults)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
 }  // namespace
