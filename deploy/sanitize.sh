@@ -1,15 +1,19 @@
 #!/usr/bin/env bash
-# Sanitizer builds (CI runs both after the normal tests; see docs/development.md).
+# Sanitizer builds (.ci/run runs both after deploy/test.sh; see docs/development.md).
 #   asan: build-asan/, ASan + UBSan (fatal), the unit tests (every ctest label but dds and style)
 #         and the fuzz targets, which replay their seed corpora and 20000 mutations of them.
 #   tsan: build-tsan/, TSan over the threads: ParallelFor (sim/monte_carlo), the pursuit sweep,
 #         the placement study, and a DDS process set (services/dds: Fast DDS listener threads
 #         against the process loops), flown once and compared with its in-process twin.
-# Each builds only the targets its tests need, with -O1 -g1 (line tables for the reports, a third
-# of the compile time of -O2 -g). A sanitizer report fails the job: ASan and UBSan abort the
-# process, TSan reports are written to BUILD/sanitizer-reports/ and any file there fails it.
+# Both use clang (half GCC's compile time under ASan + UBSan) and build only the targets their
+# tests need, at -O0 -g1 but vigil_core and vigil_sim at -O1 (the code the tests spend their time
+# in): -O0 halves the compile time of -O1 under ASan. A sanitizer report fails the job: ASan and
+# UBSan abort the process, every report is also written to BUILD/sanitizer-reports/ and any file
+# there fails it (TSan keeps running after a report).
 #   usage: deploy/sanitize.sh asan|tsan
-#   env:   VIGIL_JOBS (2), VIGIL_SANITIZE_DOMAIN (the DDS domain of the tsan process set, 231)
+#   env:   VIGIL_JOBS (2), VIGIL_SANITIZE_CXX (clang++), VIGIL_SANITIZE_DOMAIN (the DDS domain of
+#          the tsan process set, 231), VIGIL_ISOLATE (1: the process set runs in its own network
+#          namespace and /dev/shm when root; 0: on the host network)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 kind=${1:-}
@@ -43,7 +47,7 @@ case "$kind" in
   tsan)
     dir=build-tsan
     sanitize=thread
-    targets=(vigil vigil_processes vigil_test_common vigil_test_pursuit vigil_test_placement)
+    targets=(vigil vigil_processes vigil_test_tsan)
     ;;
   *)
     echo "usage: deploy/sanitize.sh asan|tsan" >&2
@@ -51,11 +55,17 @@ case "$kind" in
     ;;
 esac
 
+CXX_SAN=${VIGIL_SANITIZE_CXX:-clang++}
+if ! command -v "$CXX_SAN" >/dev/null; then
+  echo "sanitize: no $CXX_SAN (deploy/setup.sh installs clang)" >&2
+  exit 1
+fi
 reports="$root/$dir/sanitizer-reports"
 if [ ! -f "$dir/build.ninja" ]; then
-  cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DVIGIL_SANITIZE="$sanitize" \
-    -DVIGIL_BUILD_BENCHMARKS=OFF
+  # Warnings are checked by the GCC build (deploy/test.sh); clang warns about other things.
+  cmake -S . -B "$dir" -G Ninja -DCMAKE_CXX_COMPILER="$CXX_SAN" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O0 -g1" -DVIGIL_HOT_FLAGS=-O1 -DVIGIL_SANITIZE="$sanitize" \
+    -DVIGIL_BUILD_BENCHMARKS=OFF -DVIGIL_WERROR=OFF
 fi
 start=$(date +%s)
 cmake --build "$dir" -j "$JOBS" --target "${targets[@]}"
@@ -75,6 +85,20 @@ check_reports() {
   fi
 }
 
+# Runs a command that opens DDS participants. As root (CI, or by hand with sudo) in a network
+# namespace of its own with a private /dev/shm, so that no other DDS process on the machine (and
+# no other job's domain) can meet it; otherwise on the host network, on VIGIL_SANITIZE_DOMAIN.
+isolated() {
+  if [ "${VIGIL_ISOLATE:-1}" = 1 ] && [ "$(id -u)" = 0 ] && command -v unshare >/dev/null &&
+    command -v ip >/dev/null; then
+    unshare --net --mount -- sh -c 'mount -t tmpfs none /dev/shm && ip link set lo up && exec "$@"' \
+      sh "$@"
+  else
+    echo "sanitize: running the DDS process set on the host network (domain $domain)" >&2
+    "$@"
+  fi
+}
+
 start=$(date +%s)
 status=0
 case "$kind" in
@@ -90,16 +114,17 @@ case "$kind" in
       -E '^PursuitFindings\.' || status=$?
     ;;
   tsan)
+    domain=${VIGIL_SANITIZE_DOMAIN:-231}
     # log_path: every instrumented process (the tests, `vigil`, the DDS processes it launches)
     # writes its reports to its own file; exitcode=66 also fails the process itself.
     export TSAN_OPTIONS="suppressions=$root/deploy/tsan.supp:log_path=$reports/tsan:exitcode=66:second_deadlock_stack=1:history_size=4"
+    # vigil_test_tsan: ParallelFor.*, SweepCli.*, PlaceCli.* (tests/CMakeLists.txt).
     ctest --test-dir "$dir" --output-on-failure --no-tests=error -j "$JOBS" --timeout 900 \
-      -R '^(ParallelFor\.|SweepCli\.|PlaceCli\.StudyIs)' || status=$?
-    domain=${VIGIL_SANITIZE_DOMAIN:-231}
+      -L '^tsan$' -R '^tsan\.(ParallelFor\.|SweepCli\.|PlaceCli\.StudyIs)' || status=$?
     out="$dir/tsan-launch"
     rm -rf "$out"
     scenario=sim/scenarios/visitation-team.json
-    if "$dir/tools/vigil" launch "$scenario" --variant central --domain "$domain" \
+    if isolated "$dir/tools/vigil" launch "$scenario" --variant central --domain "$domain" \
       --mission-time 20 --discovery-timeout 120 --out "$out/dds"; then
       "$dir/tools/vigil" run "$scenario" --in-process --quiet --variant central --mission-time 20 \
         --out "$out/one" &&

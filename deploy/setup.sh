@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # Installs every Debian 12 package vigil needs to build, test and run. Safe to run twice:
 # packages already installed are skipped, and nothing is downloaded when all are present.
+# clang, its sanitizer and libFuzzer runtimes (libclang-rt-14-dev) and llvm (llvm-symbolizer, for
+# the reports' line numbers) are for deploy/sanitize.sh and deploy/fuzz.sh; iproute2 (`ip`) for
+# the DDS process set the tsan job runs in a network namespace of its own.
 #   usage: deploy/setup.sh            (as root, or with sudo available)
 set -euo pipefail
 
@@ -15,6 +18,7 @@ PACKAGES=(
   gnuplot-nox
   python3 python3-protobuf
   clang-format clang-tidy
+  clang libclang-rt-14-dev llvm iproute2
 )
 
 missing=()

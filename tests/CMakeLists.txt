@@ -94,6 +94,19 @@ foreach(dir ${_areas})
   endif()
 endforeach()
 
+# The TSan job (deploy/sanitize.sh tsan) runs the tests of the Monte Carlo thread pools only:
+# ParallelFor (sim/monte_carlo), the pursuit sweep (`vigil sweep --jobs`) and the placement study
+# (`vigil place study --jobs`). One executable of the three files that hold them (test names
+# prefixed `tsan.`, label tsan) instead of the 19 files of the three areas: ~1 min less compile.
+if(VIGIL_SANITIZE MATCHES "thread")
+  add_executable(vigil_test_tsan common/monte_carlo_test.cc pursuit/sweep_cli_test.cc
+                                 placement/place_cli_test.cc)
+  target_link_libraries(vigil_test_tsan PRIVATE vigil_test_support GTest::gtest_main)
+  add_dependencies(vigil_test_tsan vigil)
+  vigil_warnings(vigil_test_tsan)
+  gtest_discover_tests(vigil_test_tsan TEST_PREFIX tsan. PROPERTIES LABELS tsan DISCOVERY_TIMEOUT 60)
+endif()
+
 # The intruder of the security tests: a participant written only against the IDL types and Fast
 # DDS that reads every topic and forges samples (tests/dds/intruder.cc).
 if(TARGET vigil_dds AND TARGET vigil_test_dds)
