@@ -117,6 +117,10 @@ case "$kind" in
     domain=${VIGIL_SANITIZE_DOMAIN:-231}
     # log_path: every instrumented process (the tests, `vigil`, the DDS processes it launches)
     # writes its reports to its own file; exitcode=66 also fails the process itself.
+    # clang 14's TSan misses pthread_mutex_clocklock / pthread_cond_clockwait (Fast DDS and
+    # libstdc++'s timed waits use them): the shim turns them into calls it intercepts.
+    "$CXX_SAN" -shared -fPIC -O1 -o "$dir/libvigil_tsan_clock.so" deploy/tsan_clock_shim.cc
+    export LD_PRELOAD="$root/$dir/libvigil_tsan_clock.so"
     export TSAN_OPTIONS="suppressions=$root/deploy/tsan.supp:log_path=$reports/tsan:exitcode=66:second_deadlock_stack=1:history_size=4"
     # vigil_test_tsan: ParallelFor.*, SweepCli.*, PlaceCli.* (tests/CMakeLists.txt).
     ctest --test-dir "$dir" --output-on-failure --no-tests=error -j "$JOBS" --timeout 900 \
@@ -124,8 +128,17 @@ case "$kind" in
     out="$dir/tsan-launch"
     rm -rf "$out"
     scenario=sim/scenarios/visitation-team.json
+    # --insecure: DDS Security's handshakes run in OpenSSL, which TSan does not see, and under
+    # TSan on a loaded machine they made one secure set fail discovery ("refused by DDS
+    # Security"); the transport's threads are the same either way (tests/dds covers security).
+    # UDP only (the shipped profile without its shared-memory transport): Fast DDS's SHM
+    # transport locks its segments with boost.interprocess timed spin locks, which under TSan on
+    # a loaded machine timed out once ("Interprocess mutex timeout when locking", the world
+    # aborted at start-up). TSan sees nothing inside Fast DDS's transports; vigil's code is the same.
+    profile="$dir/vigil-udp.xml"
+    sed '/<userTransports>/,/<\/userTransports>/{/vigil_shm/d}' deploy/profiles/vigil.xml >"$profile"
     if isolated "$dir/tools/vigil" launch "$scenario" --variant central --domain "$domain" \
-      --mission-time 20 --discovery-timeout 120 --out "$out/dds"; then
+      --mission-time 20 --discovery-timeout 120 --insecure --profile "$profile" --out "$out/dds"; then
       "$dir/tools/vigil" run "$scenario" --in-process --quiet --variant central --mission-time 20 \
         --out "$out/one" &&
         "$dir/tools/vigil" record diff "$out/one/run.vrec" "$out/dds/run.vrec" || {
