@@ -10,7 +10,8 @@
 # in): -O0 halves the compile time of -O1 under ASan. A sanitizer report fails the job: ASan and
 # UBSan abort the process, every report is also written to BUILD/sanitizer-reports/ and any file
 # there fails it (TSan keeps running after a report).
-#   usage: deploy/sanitize.sh asan|tsan
+#   asan-fuzz: the fuzz targets of asan alone, in build-asan/ (what CI runs: see .ci/run).
+#   usage: deploy/sanitize.sh asan|asan-fuzz|tsan
 #   env:   VIGIL_JOBS (2), VIGIL_SANITIZE_CXX (clang++), VIGIL_SANITIZE_DOMAIN (the DDS domain of
 #          the tsan process set, 231), VIGIL_ISOLATE (1: the process set runs in its own network
 #          namespace and /dev/shm when root; 0: on the host network)
@@ -44,13 +45,21 @@ case "$kind" in
     sanitize=address,undefined
     mapfile -t targets < <(echo vigil; unit_test_targets; fuzz_targets)
     ;;
+  asan-fuzz)
+    # The fuzz targets alone (CI's asan job): they link vigil_tools_common and what is below it,
+    # not the DDS library, the `vigil` command nor the test executables. Same build directory and
+    # flags as asan, so a later `asan` reuses every object.
+    dir=build-asan
+    sanitize=address,undefined
+    mapfile -t targets < <(fuzz_targets)
+    ;;
   tsan)
     dir=build-tsan
     sanitize=thread
     targets=(vigil vigil_processes vigil_test_tsan)
     ;;
   *)
-    echo "usage: deploy/sanitize.sh asan|tsan" >&2
+    echo "usage: deploy/sanitize.sh asan|asan-fuzz|tsan" >&2
     exit 2
     ;;
 esac
@@ -102,7 +111,7 @@ isolated() {
 start=$(date +%s)
 status=0
 case "$kind" in
-  asan)
+  asan | asan-fuzz)
     # log_path: reports of every process (the tests and the `vigil` they run) land in files.
     export ASAN_OPTIONS="log_path=$reports/asan:detect_leaks=1:detect_stack_use_after_return=1:strict_string_checks=1:check_initialization_order=1"
     export UBSAN_OPTIONS="log_path=$reports/ubsan:print_stacktrace=1:halt_on_error=1"
@@ -110,6 +119,7 @@ case "$kind" in
     # PursuitFindings.* are Monte Carlo studies of the seed's findings, not unit tests: each ran
     # > 3 min under ASan at -O1; the pursuit code they drive is covered by the other pursuit tests.
     labels="^($(unit_areas | paste -sd '|')|fuzz)\$"
+    [ "$kind" = asan-fuzz ] && labels='^fuzz$'
     ctest --test-dir "$dir" --output-on-failure --no-tests=error -j "$JOBS" --timeout 900 -L "$labels" \
       -E '^PursuitFindings\.' || status=$?
     ;;
