@@ -96,10 +96,11 @@ check_reports() {
 
 # Runs a command that opens DDS participants. As root (CI, or by hand with sudo) in a network
 # namespace of its own with a private /dev/shm, so that no other DDS process on the machine (and
-# no other job's domain) can meet it; otherwise on the host network, on VIGIL_SANITIZE_DOMAIN.
+# no other job's domain) can meet it; otherwise (not root, or a container that refuses unshare)
+# on the host network, on VIGIL_SANITIZE_DOMAIN.
 isolated() {
-  if [ "${VIGIL_ISOLATE:-1}" = 1 ] && [ "$(id -u)" = 0 ] && command -v unshare >/dev/null &&
-    command -v ip >/dev/null; then
+  if [ "${VIGIL_ISOLATE:-1}" = 1 ] && [ "$(id -u)" = 0 ] && command -v ip >/dev/null &&
+    unshare --net --mount -- true 2>/dev/null; then
     unshare --net --mount -- sh -c 'mount -t tmpfs none /dev/shm && ip link set lo up && exec "$@"' \
       sh "$@"
   else
