@@ -17,7 +17,7 @@ P=vb$$
 NS=deploy/netns_hosts.sh
 trap 'bash $NS down $P 3 >/dev/null 2>&1; rm -rf "$OUT"' EXIT
 bash $NS up $P 3
-field() { python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print(eval(sys.argv[2]))" "$@"; }
+field() { python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print(eval(sys.argv[2]))" "$@" 2>/dev/null || echo 0; }
 "$VIGIL" run "$SCENARIO" --in-process --quiet --mission-time "$T" --out "$OUT/inproc" >/dev/null
 "$VIGIL" security init "$OUT/sec" --scenario "$SCENARIO" >/dev/null
 bash $NS run $P 1 "$OUT/shm1" fast-discovery-server -i 0 -l 10.231.0.1 -p 11811 >/dev/null 2>&1 &
@@ -26,18 +26,20 @@ PEERS=10.231.0.1,10.231.0.2,10.231.0.3
 one_host() {  # NAME SECURITY...
   local name=$1; shift
   bash $NS run $P 1 "$OUT/shm1" "$VIGIL" launch "$SCENARIO" --domain "$DOMAIN" --mission-time "$T" \
-    --profile "$PROFILE" "$@" --out "$OUT/$name" --json "$OUT/$name.json" >/dev/null 2>&1
+    --profile "$PROFILE" "$@" --out "$OUT/$name" --json "$OUT/$name.json" >/dev/null 2>"$OUT/$name.err" ||
+    echo "$name failed: $(tail -n 2 "$OUT/$name.err")" >&2
 }
 three_hosts() {  # NAME OPTIONS...
   local name=$1; shift
-  local h=1
+  local h=1 pids=()
   for only in world,planner,logger sensor agent; do
     bash $NS run $P $h "$OUT/shm$h" "$VIGIL" launch "$SCENARIO" --domain "$DOMAIN" --only $only \
       --mission-time "$T" --discovery-timeout 120 --profile "$PROFILE" "$@" --out "$OUT/$name-h$h" \
       --json "$OUT/$name-h$h.json" >/dev/null 2>&1 &
+    pids+=($!)
     h=$((h + 1))
   done
-  wait %2 %3 %4 2>/dev/null || wait
+  wait "${pids[@]}" || true
 }
 one_host plain-1 --insecure --discovery-server 10.231.0.1:11811
 three_hosts plain-3 --insecure --discovery-server 10.231.0.1:11811
@@ -50,6 +52,6 @@ for s in plain secure; do
   b=$(field "$OUT/$s-3-h1.json" "d['stepping_steps_per_second']")
   e1=$("$VIGIL" record diff "$OUT/inproc/run.vrec" "$OUT/$s-1/run.vrec" >/dev/null && echo yes || echo no)
   e3=$("$VIGIL" record diff "$OUT/inproc/run.vrec" "$OUT/$s-3-h1/run.vrec" >/dev/null && echo yes || echo no)
-  printf "%-10s %12.1f/s %12.1f/s %7.1fx %s / %s\n" $s "$a" "$b" "$(python3 -c "print($a/$b)")" "$e1" "$e3"
+  printf "%-10s %12.1f/s %12.1f/s %7.1fx %s / %s\n" $s "$a" "$b" "$(python3 -c "print($a/$b if $b else 0)")" "$e1" "$e3"
 done
 echo "(lock-step steps/s of the world's host; load: $(cut -d' ' -f1-3 /proc/loadavg))"
