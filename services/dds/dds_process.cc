@@ -658,8 +658,8 @@ int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const Proce
       // is repeated until the world answers with the Clock that admits us. The world may wait
       // up to its discovery timeout for the slowest member (a secure set's handshakes under
       // load), so the first Clock may come that much later (a dead world is noticed sooner).
-      const auto until = SteadyClock::now() +
-                         std::chrono::duration<double>(o.discovery_timeout + clock_timeout);
+      const auto until =
+          SteadyClock::now() + std::chrono::duration<double>(o.discovery_timeout + clock_timeout);
       while (!got && !g_stop && SteadyClock::now() < until) {
         got = tr->Wait(has_clock, kReadyRepeat, &g_stop);
         if (!got) {

@@ -93,7 +93,7 @@ TEST(ViewPage, AReplayShowsEveryAgentAdvancesAndMarksAMissedDeadline) {
   text.replace(text.find(s1), s1.size(), "\"x\": 10, \"y\": 10}, \"deadline\": 2}");
   WriteTextFile(dir.File("short.json"), text);
   const auto run = RunVigil({"run", dir.File("short.json"), "--in-process", "--quiet",
-                             "--mission-time", "20", "--out", dir.File("run")});
+                             "--mission-time", "60", "--out", dir.File("run")});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   ViewProcess view(dir, dir.File("run/run.vrec") + " --port 0");
   ASSERT_FALSE(view.url.empty()) << ReadTextFile(dir.File("view.log"));
@@ -106,15 +106,16 @@ TEST(ViewPage, AReplayShowsEveryAgentAdvancesAndMarksAMissedDeadline) {
   EXPECT_NE(first.find(">replay<"), std::string::npos);
   const double step1 = Shown(first, "step");
   EXPECT_GT(step1, 0);
-  EXPECT_EQ(Shown(first, "steps"), 200);
+  EXPECT_EQ(Shown(first, "steps"), 600);
   const double step2 = Shown(PageDom(view.url, 1000), "step");
   EXPECT_GT(step2, step1) << "the replay does not advance";
 
   // Seek to the end: s1's deadline was missed, and the page says so.
-  ASSERT_EQ(RunShell("curl -s -X POST '" + view.url + "control?action=seek&value=200'").exit_code,
-            0);
+  const auto seek = RunShell("curl -sf -d '' '" + view.url + "control?action=seek&value=600'");
+  ASSERT_EQ(seek.exit_code, 0) << "the seek was refused";
+  EXPECT_EQ(nlohmann::json::parse(seek.out)["step"], 600) << seek.out;
   const auto end = PageDom(view.url, 500);
-  EXPECT_EQ(Shown(end, "step"), 200);
+  EXPECT_EQ(Shown(end, "step"), 600);
   EXPECT_EQ(Count(end, "class=\"slack-row missed\""), 1) << "s1 is not marked missed";
   EXPECT_NE(end.find("deadline missed"), std::string::npos);
   EXPECT_TRUE(PageScreenshot(view.url, ScreenshotPath("replay-visitation.png")));

@@ -158,7 +158,8 @@ function render(f) {
 }
 
 async function control(action, value) {
-  await fetch(`control?action=${action}&value=${value || 0}`, { method: 'POST' });
+  // A body (even empty) makes the request carry Content-Length, which the server requires.
+  await fetch(`control?action=${action}&value=${value || 0}`, { method: 'POST', body: '' });
 }
 $('play').onclick = () => control('play');
 $('pause').onclick = () => control('pause');
