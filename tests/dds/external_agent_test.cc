@@ -36,23 +36,33 @@ TEST_P(ExternalAgent, JoinsACentralSetAsAgent2AndVisitsWhereThePlannerSendsIt) {
     security = " --secure " + dir.File("sec");
     agent_security = " --security " + dir.File("sec/external/agent_2");
   }
-  const auto bg = test::RunShell(
-      "{ " + std::string(VIGIL_CLI) + " launch " + scenario + " --variant central --domain " +
-      domain + " --mission-time 30 --discovery-timeout 90" + security +
-      " --external agent/2 --out " + dir.File("run") + " --profile " + profile + " > " +
-      dir.File("launch.out") + " 2> " + dir.File("launch.err") + "; echo $? > " +
-      dir.File("launch.rc") + "; } & echo $!");
-  const int launcher = std::stoi(bg.out);
-  const auto agent =
-      test::RunShell(std::string(VIGIL_BINARY_DIR) +
-                     "/tools/external_agent_example/vigil_external_agent --id 2 --domain " +
-                     domain + " --profile " + profile + agent_security + " --timeout 120");
-  EXPECT_EQ(agent.exit_code, 0) << agent.err;
-  for (int i = 0; i < 600 && kill(launcher, 0) == 0; ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  ASSERT_NE(kill(launcher, 0), 0) << "vigil launch did not finish";
-  EXPECT_EQ(test::ReadTextFile(dir.File("launch.rc")), "0\n")
-      << test::ReadTextFile(dir.File("launch.err"));
+  // A secure start-up that Fast DDS 2.9.1 leaves with a pair unauthenticated (the world then
+  // names who never joined) is tried again, as the secure-set tests do (set_support.h).
+  for (int attempt = 0; attempt < (secure ? 3 : 1); ++attempt) {
+    const auto bg = test::RunShell(
+        "{ " + std::string(VIGIL_CLI) + " launch " + scenario + " --variant central --domain " +
+        domain + " --mission-time 30 --discovery-timeout 90" + security +
+        " --external agent/2 --out " + dir.File("run") + " --profile " + profile + " > " +
+        dir.File("launch.out") + " 2> " + dir.File("launch.err") + "; echo $? > " +
+        dir.File("launch.rc") + "; } & echo $!");
+    const int launcher = std::stoi(bg.out);
+    const auto agent =
+        test::RunShell(std::string(VIGIL_BINARY_DIR) +
+                       "/tools/external_agent_example/vigil_external_agent --id 2 --domain " +
+                       domain + " --profile " + profile + agent_security + " --timeout 120");
+    for (int i = 0; i < 600 && kill(launcher, 0) == 0; ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    ASSERT_NE(kill(launcher, 0), 0) << "vigil launch did not finish";
+    const auto err = test::ReadTextFile(dir.File("launch.err"));
+    if (attempt + 1 < (secure ? 3 : 1) &&
+        err.find("not every participant joined") != std::string::npos) {
+      std::cerr << "secure start-up failed; retrying:\n" << err << "\n";
+      continue;
+    }
+    EXPECT_EQ(agent.exit_code, 0) << agent.err;
+    EXPECT_EQ(test::ReadTextFile(dir.File("launch.rc")), "0\n") << err;
+    break;
+  }
   const auto rec = io::ReadRecording(dir.File("run/run.vrec"));
   ASSERT_TRUE(rec.has_end);
   EXPECT_EQ(rec.end.reason(), "completed");

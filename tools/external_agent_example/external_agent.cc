@@ -297,7 +297,10 @@ int main(int argc, char** argv) {
       stamp(ready.stamp(), kReady);
       seq = 0;  // the ready announcement is not part of the run
       ready.participant(me), ready.step(kReady);
-      const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+      // The world may wait for slower members before it sends Clock 0 (its discovery timeout).
+      const auto until = std::chrono::steady_clock::now() +
+                         std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                             std::chrono::duration<double>(timeout));
       do w_done->write(&ready);
       while (!Wait(in, 0.25, [&] { return in.clocks.count(0) > 0; }) && !g_stop &&
              std::chrono::steady_clock::now() < until);
