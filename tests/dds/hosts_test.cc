@@ -61,10 +61,18 @@ std::string LaunchOn(const Hosts& hosts, const ScratchDir& dir, int host, const 
 // are what every host's launcher is given.
 void RunOnThreeHosts(const ScratchDir& dir, const Hosts& hosts, int domain,
                      const std::string& discovery) {
-  const auto r = RunShell(LaunchOn(hosts, dir, 1, "world,planner,logger", domain, discovery) +
-                          " & " + LaunchOn(hosts, dir, 2, "sensor", domain, discovery) + " & " +
-                          LaunchOn(hosts, dir, 3, "agent", domain, discovery) + " & wait");
-  ASSERT_EQ(r.exit_code, 0);
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    const auto r = RunShell(LaunchOn(hosts, dir, 1, "world,planner,logger", domain, discovery) +
+                            " & " + LaunchOn(hosts, dir, 2, "sensor", domain, discovery) + " & " +
+                            LaunchOn(hosts, dir, 3, "agent", domain, discovery) + " & wait");
+    ASSERT_EQ(r.exit_code, 0);
+    const auto err = ReadTextFile(dir.File("h1.err"));
+    if (attempt == 0 && StartupFailed(err)) {
+      std::cerr << "the start-up over three hosts failed; retrying once:\n" << err << "\n";
+      continue;
+    }
+    break;
+  }
   for (int h = 1; h <= 3; ++h) {
     const std::string base = dir.File("h" + std::to_string(h));
     EXPECT_EQ(ReadTextFile(base + ".rc"), "0\n") << "host " << h << ":\n"

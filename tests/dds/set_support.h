@@ -40,8 +40,11 @@ inline std::string PackedScenario(const test::ScratchDir& dir) {
 // A set whose start-up never reaches step 0 is started once more, and the retry is printed. The
 // two start-up races that used to cause this (a lock-order deadlock and a lost ready announcement,
 // docs/runtime.md) are fixed; the retry stays as a guard for a loaded CI machine.
+// A secure start-up can also end with a pair that Fast DDS 2.9.1 never authenticated: the world
+// then names who never joined.
 inline bool StartupFailed(const std::string& launch_err) {
-  return launch_err.find("before step 0") != std::string::npos;
+  return launch_err.find("before step 0") != std::string::npos ||
+         launch_err.find("not every participant joined") != std::string::npos;
 }
 
 inline test::CommandResult Launch(const test::ScratchDir& dir, int domain,
