@@ -120,12 +120,12 @@ nlohmann::json MissionView::Map() const {
 
 nlohmann::json MissionView::Frame() const {
   nlohmann::json agents = nlohmann::json::array(), stationary = nlohmann::json::array();
-  for (const auto& [id, a] : agents_) {
-    const auto* spec = [&]() -> const sim::MobileSpec* {
-      for (const auto& m : spec_.mobile)
-        if (m.id == id) return &m;
-      return nullptr;
-    }();
+  for (const auto& entry : agents_) {
+    const std::uint32_t id = entry.first;
+    const Agent& a = entry.second;
+    const sim::MobileSpec* spec = nullptr;
+    for (const auto& m : spec_.mobile)
+      if (m.id == id) spec = &m;
     agents.push_back({{"id", id},
                       {"x", a.state.x},
                       {"y", a.state.y},
