@@ -42,8 +42,16 @@ bool EveryStepHasItsClock(const io::Recording& rec) {
 void ExpectNoShmLeft(const std::set<std::string>& before) {
   if (RunShell("pgrep -x vigil-world").exit_code == 0) return;
   std::vector<std::string> added;
-  for (const auto& e : ShmEntries())
-    if (!before.count(e)) added.push_back(e);
+  for (const auto& e : ShmEntries()) {
+    if (before.count(e)) continue;
+    // One a live process still maps is not the set's to remove (the launcher says so); what
+    // nobody holds must be gone.
+    if (MappedByAnyProcess(e)) {
+      std::cerr << "/dev/shm/" << e << " is still mapped by a live process\n";
+      continue;
+    }
+    added.push_back(e);
+  }
   EXPECT_TRUE(added.empty()) << added.size() << " entries left in /dev/shm, e.g. " << added[0];
 }
 

@@ -5,6 +5,7 @@
 
 #include <signal.h>
 
+#include <cctype>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -169,6 +170,18 @@ inline std::vector<int> ChildPids(const test::ScratchDir& dir, const std::string
   for (const auto& p : j["processes"])
     if (only.empty() || p["name"] == only) pids.push_back(p["pid"].get<int>());
   return pids;
+}
+
+/// Whether some live process maps /dev/shm/NAME (read from /proc/PID/maps).
+inline bool MappedByAnyProcess(const std::string& name) {
+  const std::string needle = "/dev/shm/" + name;
+  for (const auto& p : std::filesystem::directory_iterator("/proc")) {
+    const auto pid = p.path().filename().string();
+    if (pid.empty() || !std::isdigit(static_cast<unsigned char>(pid[0]))) continue;
+    if (test::ReadTextFile(p.path().string() + "/maps").find(needle) != std::string::npos)
+      return true;
+  }
+  return false;
 }
 
 inline std::set<std::string> ShmEntries() {
