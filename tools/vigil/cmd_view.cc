@@ -186,7 +186,13 @@ int Live(int domain, int port, const std::string& profile, const std::string& se
     throw cli::UsageError("no set announced a mission on domain " + std::to_string(domain) +
                           " within " + std::to_string(static_cast<int>(wait_seconds)) + " s");
   }
-  const sim::MissionSpec spec = ddsbus::SpecOfConfig(config);
+  sim::MissionSpec spec;
+  try {
+    spec = ddsbus::SpecOfConfig(config);
+  } catch (const std::exception&) {
+    ddsbus::DdsTransport::Leave(std::move(bus), 5.0);  // leave before the error is reported
+    throw;
+  }
   view::MissionView mission(spec);
   std::vector<sim::Topic> all;
   for (int t = 0; t < sim::kTopicCount; ++t) all.push_back(static_cast<sim::Topic>(t));
