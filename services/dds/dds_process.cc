@@ -45,30 +45,47 @@ bool Has(const std::vector<sim::Topic>& v, sim::Topic t) {
   return std::find(v.begin(), v.end(), t) != v.end();
 }
 
+std::string Joined(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  return s;
+}
+
 // Remote endpoints each of our topics must match before we announce ready (`present`: the plan
-// entries taking part now, self included).
-std::string UnmatchedEndpoints(const DdsTransport& tr, const std::string& self,
+// entries taking part now, self included), by participant name: for each topic, the members that
+// should read (write) it whose reader (writer) has not matched ours. An external participant is
+// held only to the readers the protocol requires of it. Called under the lock.
+std::string UnmatchedEndpoints(const DdsTransport& tr, const Received& rx, const std::string& self,
                                const std::vector<sim::ProcessSpec>& plan,
-                               const std::set<std::string>& present, const sim::MissionSpec& spec) {
+                               const std::set<std::string>& present, const sim::MissionSpec& spec,
+                               const std::vector<std::string>& external) {
   std::map<std::string, Endpoints> all;
-  for (const auto& p : plan)
-    if (present.count(p.name)) all[p.name] = EndpointsOf(p, spec);
+  for (const auto& p : plan) {
+    if (!present.count(p.name)) continue;
+    auto e = EndpointsOf(p, spec);
+    if (std::find(external.begin(), external.end(), p.name) != external.end())
+      std::erase_if(e.subs, [](sim::Topic t) {
+        return t != sim::Topic::kClock && t != sim::Topic::kAgentCommand;
+      });
+    all[p.name] = std::move(e);
+  }
   const auto& mine = all[self];
   std::string missing;
   for (int i = 0; i < sim::kTopicCount; ++i) {
     const auto t = static_cast<sim::Topic>(i);
-    int writers = 0, readers = 0;
-    for (const auto& [name, e] : all) {
-      if (name == self) continue;
-      writers += Has(e.pubs, t);
-      readers += Has(e.subs, t);
+    for (const bool readers : {false, true}) {
+      if (!Has(readers ? mine.pubs : mine.subs, t) ||
+          (readers ? tr.MatchedReaders(t) : tr.MatchedWriters(t)) < 0)
+        continue;
+      const auto matched = rx.MatchedNames(t, readers);
+      std::vector<std::string> absent;
+      for (const auto& [name, e] : all)
+        if (name != self && Has(readers ? e.subs : e.pubs, t) && !matched.count(name))
+          absent.push_back(name);
+      if (!absent.empty())
+        missing += std::string(" ") + sim::TopicName(t) + (readers ? " readers" : " writers") +
+                   " of " + Joined(absent) + " not matched;";
     }
-    if (Has(mine.subs, t) && tr.MatchedWriters(t) < writers)
-      missing += std::string(" ") + sim::TopicName(t) + " writers " +
-                 std::to_string(tr.MatchedWriters(t)) + "/" + std::to_string(writers) + ";";
-    if (Has(mine.pubs, t) && tr.MatchedReaders(t) < readers)
-      missing += std::string(" ") + sim::TopicName(t) + " readers " +
-                 std::to_string(tr.MatchedReaders(t)) + "/" + std::to_string(readers) + ";";
   }
   return missing;
 }
@@ -124,12 +141,6 @@ void PublishAll(DdsTransport& tr, const sim::ProcessHost& host,
     tr.Publish(e);
     if (host.Subscribes(e.topic())) tr.Loopback(e);
   }
-}
-
-std::string Joined(const std::vector<std::string>& v) {
-  std::string s;
-  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
-  return s;
 }
 
 // Logs "error: ..." (the process log names the participant) and returns the exit code.
@@ -355,7 +366,7 @@ int RunWorld(const ProcessOptions& o, std::unique_ptr<DdsTransport>* holder) {
         }
         for (const auto& m : sched.Active())
           if (!rx.ready.count(m)) return false;
-        return UnmatchedEndpoints(*tr, self, plan, present, spec).empty();
+        return UnmatchedEndpoints(*tr, rx, self, plan, present, spec, o.external).empty();
       },
       o.discovery_timeout, &g_stop);
   if (!older.empty())
@@ -365,19 +376,18 @@ int RunWorld(const ProcessOptions& o, std::unique_ptr<DdsTransport>* holder) {
   if (g_stop) return Fail("interrupted before the run started", 130);
   if (!ready) {
     std::vector<std::string> missing;
+    std::string unmatched;
     tr->With([&](Received& rx) {
       for (const auto& m : sched.Active())
         if (!rx.ready.count(m)) missing.push_back(m);
+      unmatched = UnmatchedEndpoints(*tr, rx, self, plan, present, spec, o.external);
     });
-    return Fail(
-        "not every participant joined within " + PrintNumber(o.discovery_timeout) +
-            " s; missing: " +
-            (missing.empty()
-                 ? "(none; unmatched:" + UnmatchedEndpoints(*tr, self, plan, present, spec) + ")"
-                 : Joined(missing)) +
-            ". Start them on domain " + std::to_string(o.domain) +
-            " with the same profile (or use vigil launch)",
-        1);
+    return Fail("not every participant joined within " + PrintNumber(o.discovery_timeout) +
+                    " s; missing: " +
+                    (missing.empty() ? "(none; unmatched:" + unmatched + ")" : Joined(missing)) +
+                    ". Start them on domain " + std::to_string(o.domain) +
+                    " with the same profile (or use vigil launch)",
+                1);
   }
   tr->With([&](Received& rx) { members.BindAll(rx); });
 
@@ -590,13 +600,19 @@ int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const Proce
   std::set<std::string> present;
   for (const auto& p : plan) present.insert(p.name);
   if (!tr->Wait(
-          [&](Received&) { return UnmatchedEndpoints(*tr, self, plan, present, spec).empty(); },
+          [&](Received& rx) {
+            return UnmatchedEndpoints(*tr, rx, self, plan, present, spec, o.external).empty();
+          },
           o.join || o.resume ? 2.0 : o.discovery_timeout, &g_stop)) {
     if (g_stop) return 130;
     // A joiner finds only the members still in the run: it goes on once its world matched.
+    std::string unmatched;
+    tr->With([&](Received& rx) {
+      unmatched = UnmatchedEndpoints(*tr, rx, self, plan, present, spec, o.external);
+    });
     if (!(o.join || o.resume))
       return Fail("endpoints did not match within " + PrintNumber(o.discovery_timeout) +
-                      " s:" + UnmatchedEndpoints(*tr, self, plan, present, spec) +
+                      " s:" + unmatched +
                       " (are all processes of the run started, on the same domain and profile?)",
                   1);
   }
@@ -737,6 +753,9 @@ int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const Proce
     }
     PublishAll(*tr, host, {done});
     if (clock.final) {
+      // The launcher of a host without the world reads the verdict here when its own Clock
+      // reader missed the final Clock (EndReasonInLog).
+      Note(std::string(kRunEndedNote) + std::to_string(clock.step) + ": " + clock.end_reason);
       // Give the final StepDone time to be acknowledged by the world. Readers of processes that
       // already left (the logger closes the file at the final Clock) never acknowledge: a longer
       // wait only runs into their lease, about 3 s per process set.

@@ -42,6 +42,10 @@ struct ProcessOptions {
   std::string security_dir;
   /// IPv4 addresses of the set's hosts (unicast discovery across hosts, docs/hosts.md).
   std::vector<std::string> peers;
+  /// Participants of the plan that the user runs (vigil launch --external): their endpoints are
+  /// their own, so only the ones the protocol obliges them to have are waited for (Clock, and
+  /// AgentCommand for an agent of a central run: docs/protocol.md).
+  std::vector<std::string> external;
   // world only
   std::string scenario;
   std::string variant;              ///< overrides the scenario's runtime.variant when set
@@ -54,6 +58,9 @@ struct ProcessOptions {
   std::string out;      ///< recording path
   bool resume = false;  ///< append to `out` (a respawned logger) instead of creating it
 };
+
+/// What a member logs at the final Clock, followed by the step and the end reason.
+inline constexpr const char* kRunEndedNote = "the run ended at step ";
 
 /// The run a world announced (its MissionConfig), as members and observers plan it: the
 /// scenario with the world's variant and mission time, without the fault schedule (the world

@@ -109,6 +109,16 @@ struct DdsTransport::Impl {
     }
     cv.notify_all();
   }
+  /// A remote endpoint of participant `origin` matched (`change` > 0) or unmatched ours on `t`.
+  void CountMatch(std::array<std::map<std::string, int>, sim::kTopicCount> Received::*which,
+                  sim::Topic t, const std::string& origin, int change) {
+    {
+      std::lock_guard<std::mutex> lock(mu);
+      auto& per = (rx.*which)[static_cast<int>(t)];
+      if ((per[origin] += change) <= 0) per.erase(origin);
+    }
+    cv.notify_all();
+  }
   /// Liveliness, matching and authentication changes: logged (spdlog is thread-safe and calls
   /// nothing of Fast DDS, so listeners may log).
   static void Problem(const std::string& text) { spdlog::debug("{}", text); }
@@ -165,7 +175,8 @@ class SampleListener : public fdds::DataReaderListener {
   void on_subscription_matched(fdds::DataReader*,
                                const fdds::SubscriptionMatchedStatus& s) override {
     impl_->matched_writers[static_cast<int>(topic_)].store(s.current_count);
-    impl_->cv.notify_all();
+    impl_->CountMatch(&Received::matched_writers, topic_, OriginOf(s.last_publication_handle),
+                      s.current_count_change);
     if (s.current_count_change < 0)
       impl_->Problem(std::string("a ") + sim::TopicName(topic_) + " writer of " +
                      OriginOf(s.last_publication_handle) + " left");
@@ -182,7 +193,8 @@ class MatchCountListener : public fdds::DataWriterListener {
   MatchCountListener(DdsTransport::Impl* impl, sim::Topic topic) : impl_(impl), topic_(topic) {}
   void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& s) override {
     impl_->matched_readers[static_cast<int>(topic_)].store(s.current_count);
-    impl_->cv.notify_all();
+    impl_->CountMatch(&Received::matched_readers, topic_, OriginOf(s.last_subscription_handle),
+                      s.current_count_change);
   }
 
  private:
@@ -254,6 +266,13 @@ class ParticipantListener : public fdds::DomainParticipantListener {
       const std::string name = info.info.m_participantName.to_string();
       spdlog::debug("discovered participant '{}' {}", name,
                     PrefixText(info.info.m_guid.guidPrefix));
+      {
+        // Until one of its writers names it by partition: a Discovery Server tells a client
+        // only of the remote endpoints on topics the client has endpoints on, so a member may
+        // match a reader of a participant whose writers it never hears of.
+        std::lock_guard<std::mutex> lock(impl_->mu);
+        if (!name.empty()) impl_->rx.name_of.emplace(PrefixText(info.info.m_guid.guidPrefix), name);
+      }
       if (name == "world") {
         std::lock_guard<std::mutex> lock(impl_->mu);
         // In a secure set only a world that authenticates counts (another set's world, of
@@ -294,13 +313,20 @@ class ParticipantListener : public fdds::DomainParticipantListener {
                               eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
     using S = eprosima::fastrtps::rtps::WriterDiscoveryInfo;
     const auto& names = info.info.m_qos.m_partition.names();
-    std::lock_guard<std::mutex> lock(impl_->mu);
-    const std::string key = GuidText(info.info.guid());
-    if (info.status == S::REMOVED_WRITER)
-      impl_->writer_partition.erase(key);
-    else  // one partition, the writer's participant name; anything else fails the source check
-      impl_->writer_partition[key] =
-          names.size() == 1 ? names.front() : "(" + std::to_string(names.size()) + " partitions)";
+    {
+      std::lock_guard<std::mutex> lock(impl_->mu);
+      const std::string key = GuidText(info.info.guid());
+      if (info.status == S::REMOVED_WRITER) {
+        impl_->writer_partition.erase(key);
+      } else {  // one partition, the writer's participant name; anything else fails the source
+                // check and names nobody
+        impl_->writer_partition[key] =
+            names.size() == 1 ? names.front() : "(" + std::to_string(names.size()) + " partitions)";
+        if (names.size() == 1)
+          impl_->rx.name_of[PrefixText(info.info.guid().guidPrefix)] = names.front();
+      }
+    }
+    impl_->cv.notify_all();
   }
 
  private:
@@ -555,6 +581,13 @@ bool DdsTransport::WaitAcked(double seconds, const std::function<bool(Received&)
     }
   }
   return all;
+}
+
+std::set<std::string> Received::MatchedNames(sim::Topic t, bool readers) const {
+  std::set<std::string> names;
+  for (const auto& [origin, n] : (readers ? matched_readers : matched_writers)[static_cast<int>(t)])
+    if (const auto it = name_of.find(origin); it != name_of.end()) names.insert(it->second);
+  return names;
 }
 
 int DdsTransport::MatchedReaders(sim::Topic t) const {

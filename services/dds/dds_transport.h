@@ -4,6 +4,7 @@
 /// the XML profile (deploy/profiles/vigil.xml). Received samples are kept by step until the
 /// process's lock-step loop takes them. Fast DDS headers are included by dds_transport.cc only.
 
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -46,6 +47,17 @@ struct Received {
   /// Samples dropped by the source check, by reason (a forged stamp, a payload naming another
   /// participant): counted, never kept.
   std::map<std::string, std::uint64_t> refused;
+  /// Remote endpoints matched with our writer (`matched_readers`) and our reader
+  /// (`matched_writers`) of each topic, by the GUID prefix of their participant: how many.
+  std::array<std::map<std::string, int>, sim::kTopicCount> matched_readers, matched_writers;
+  /// Participant names by GUID prefix, from discovery: the partition its writers publish in,
+  /// else (no writer of it heard of yet) the participant name it announced.
+  std::map<std::string, std::string> name_of;
+  /// Names of the remote participants whose endpoints matched ours on `t` (readers of our writer
+  /// when `readers`, else writers to our reader). Counting names, not endpoints, keeps a launcher's
+  /// or a viewer's reader from standing in for a member's (one Clock reader per host's launcher
+  /// once let a world start before a sensor's reader matched, over a Discovery Server).
+  std::set<std::string> MatchedNames(sim::Topic t, bool readers) const;
 };
 
 class DdsTransport {

@@ -16,7 +16,8 @@ namespace {
 void Usage(sim::Role role) {
   std::cerr << "usage: vigil-" << sim::RoleName(role)
             << " [--domain N] [--profile FILE] [--discovery-timeout S] [--run-id ID] [--lease S]"
-               " [--participant-id N] [--log-level LEVEL] [--security DIR] [--peers ADDR,...]";
+               " [--participant-id N] [--log-level LEVEL] [--security DIR] [--peers ADDR,...]"
+               " [--external NAME]";
   switch (role) {
     case sim::Role::kWorld:
       std::cerr
@@ -35,12 +36,14 @@ void Usage(sim::Role role) {
     case sim::Role::kPlanner:
       break;
   }
-  std::cerr << "\n(one participant of a vigil process set; `vigil launch` starts them all;\n"
-               " --join 1: take up a place in a running set; --resume 1: a respawned logger\n"
-               " appends to RUN.vrec what its predecessor missed; --security DIR: join a secure\n"
-               " set with DIR's files (vigil security init); --peers: the IPv4 addresses of the\n"
-               " hosts of a set spread over several (docs/hosts.md); LEVEL: "
-            << proclog::LevelNames() << ", default info)\n";
+  std::cerr
+      << "\n(one participant of a vigil process set; `vigil launch` starts them all;\n"
+         " --join 1: take up a place in a running set; --resume 1: a respawned logger\n"
+         " appends to RUN.vrec what its predecessor missed; --security DIR: join a secure\n"
+         " set with DIR's files (vigil security init); --peers: the IPv4 addresses of the\n"
+         " hosts of a set spread over several (docs/hosts.md); --external: a participant of the\n"
+         " plan that the user runs (vigil launch --external); LEVEL: "
+      << proclog::LevelNames() << ", default info)\n";
 }
 
 bool Number(const std::string& text, double* out) {
@@ -103,7 +106,9 @@ int ProcessMain(int argc, char** argv, sim::Role role) {
       std::string peer;
       while (std::getline(ss, peer, ','))
         if (!peer.empty()) o.peers.push_back(peer);
-    } else if (flag == "--participant-id")
+    } else if (flag == "--external")
+      o.external.push_back(v);
+    else if (flag == "--participant-id")
       ok = Number(v, &x) && x >= 0 && x < 64, o.participant_id = static_cast<int>(x);
     else if (flag == "--lease")
       ok = Number(v, &o.lease) && o.lease >= 0;

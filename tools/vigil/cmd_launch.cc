@@ -15,6 +15,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -176,6 +177,7 @@ int Launch(const std::vector<std::string>& args) {
     if (world_here) c.argv.insert(c.argv.end(), {"--run-id", run_id});
     if (security.enabled) c.argv.insert(c.argv.end(), {"--security", security.dir});
     if (!peers.empty()) c.argv.insert(c.argv.end(), {"--peers", peers_text});
+    if (!external.empty()) c.argv.insert(c.argv.end(), {"--external", external});
     std::string ids;
     for (auto id : proc.ids) ids += (ids.empty() ? "" : ",") + std::to_string(id);
     switch (proc.role) {
@@ -269,6 +271,10 @@ int Launch(const std::vector<std::string>& args) {
     std::cerr << "; this host runs " << names << " of the set's " << sim::PlanProcesses(spec).size()
               << (world_here ? "" : ", with the world on another host");
   }
+  if (const auto per = sim::SensorsPerProcess(spec); per > 1)
+    std::cerr << "; " << spec.stationary.size() << " stationary agents, " << per
+              << " per vigil-sensor"
+              << (spec.runtime.sensors_per_process == 0 ? " (chosen for the set's size)" : "");
   if (!discovery_server.empty()) std::cerr << "; discovery server " << discovery_server;
   if (!peers.empty()) std::cerr << "; peers " << peers_text;
   if (!spec.runtime.faults.empty())
@@ -294,7 +300,12 @@ int Launch(const std::vector<std::string>& args) {
   bool forwarded = false, started = false;
   Clock::time_point world_done{}, failure_at{};
   bool termed = false, killed = false;
-  std::string final_reason;     // the final Clock's end reason, once seen
+  std::string final_reason;  // the final Clock's end reason, once seen
+  // What the set costs while it steps: the children's CPU and context switches from Clock 0 to
+  // the final Clock as this launcher sees them (its poll is 10 ms), and how long start-up took.
+  ProcessCost cost_at_start, cost_at_end;
+  double startup_seconds = 0.0;
+  std::uint64_t final_step = 0;
   std::uint64_t seen_step = 0;  // Clocks seen so far: 0 .. seen_step - 1
   // Fast DDS never discovers a newcomer on the ports of a participant that died while the others
   // still keep it (until its lease expires): every restarted process gets ids no one had.
@@ -376,8 +387,14 @@ int Launch(const std::vector<std::string>& args) {
     for (const auto& ck : clocks) {
       if (ck.step < seen_step) continue;
       seen_step = ck.step + 1;
+      if (!started) {
+        cost_at_start = CostOf(children);
+        startup_seconds = std::chrono::duration<double>(now - start).count();
+      }
       started = true;
       if (ck.final) {
+        cost_at_end = CostOf(children);
+        final_step = ck.step;
         final_reason = ck.end_reason;
         if (world == nullptr && world_done == Clock::time_point{}) world_done = now;
       }
@@ -469,7 +486,12 @@ int Launch(const std::vector<std::string>& args) {
   // The exit code tells the truth: the world's verdict on the run, or the process that failed.
   int code = 0;
   const bool interrupted = stop_requested.load();
-  // Without the world here, its verdict is the final Clock's end reason.
+  // Without the world here, its verdict is the final Clock's end reason: as this launcher saw it,
+  // else as a member of this host logged it (a secure pair launcher-world that never
+  // authenticated, or a final Clock the members took before this launcher's reader got it).
+  if (world == nullptr && final_reason.empty())
+    for (const auto& c : children)
+      if (final_reason.empty()) final_reason = EndReasonInLog(c.log);
   const bool world_ok = world != nullptr
                             ? WIFEXITED(world->status) && WEXITSTATUS(world->status) == 0
                             : final_reason == "completed";
@@ -522,11 +544,36 @@ int Launch(const std::vector<std::string>& args) {
     std::cout << "recording: written by the logger on its host\n";
   }
   std::cout << "security: " << security.Describe() << "\n";
+  const double cpu = cost_at_end.cpu_seconds - cost_at_start.cpu_seconds;
+  const double switches = static_cast<double>(cost_at_end.context_switches) -
+                          static_cast<double>(cost_at_start.context_switches);
+  const double wakeups =
+      static_cast<double>(cost_at_end.voluntary) - static_cast<double>(cost_at_start.voluntary);
+  if (final_step > 0) {
+    char line[200];
+    std::snprintf(line, sizeof line,
+                  "lock-step cost:   %.2f ms CPU and %.1f context switches per step over this "
+                  "host's %zu processes; start-up %.2f s\n",
+                  1e3 * cpu / static_cast<double>(final_step),
+                  switches / static_cast<double>(final_step), children.size(), startup_seconds);
+    std::cout << line;
+  }
   if (!losses.empty()) std::cout << "processes lost and tolerated: " << losses.size() << "\n";
   for (const auto& l : losses) std::cout << "  " << l << "\n";
   if (!shm_left.empty())
     std::cerr << "vigil launch: " << shm_left.size()
               << " /dev/shm entries of this set are still in use by other processes\n";
+  summary["startup_seconds"] = startup_seconds;
+  summary["processes"] = children.size();
+  summary["sensors_per_process"] = sim::SensorsPerProcess(spec);
+  summary["sensors_per_process_automatic"] = spec.runtime.sensors_per_process == 0;
+  if (final_step > 0) {
+    const double steps = static_cast<double>(final_step);
+    summary["lockstep_cost"] = {{"cpu_ms_per_step", 1e3 * cpu / steps},
+                                {"context_switches_per_step", switches / steps},
+                                {"voluntary_switches_per_step", wakeups / steps},
+                                {"steps", final_step}};
+  }
   summary["failed_process"] = first_failure;
   summary["interrupted"] = interrupted;
   summary["processes_lost"] = losses;

@@ -12,8 +12,10 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 
+#include "services/dds/dds_process.h"
 #include "sim/lockstep.h"
 #include "tools/common/cli.h"
 
@@ -43,6 +45,68 @@ std::string LastLine(const std::string& path) {
   const bool full = ::statvfs(dir.c_str(), &fs) == 0 && fs.f_bavail == 0;
   return full ? "(its log is empty: the file system holding " + dir + " is full)"
               : "(its log is empty)";
+}
+
+namespace {
+
+// utime + stime of a whole process (every thread), in seconds; 0 when it is gone.
+double CpuSecondsOf(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  std::string text;
+  std::getline(in, text);
+  const auto close = text.rfind(')');  // the command name may hold spaces
+  if (close == std::string::npos) return 0.0;
+  std::istringstream rest(text.substr(close + 2));
+  std::string field;
+  unsigned long long utime = 0, stime = 0;
+  for (int i = 3; i <= 15 && rest >> field; ++i) {  // fields 14 and 15 (1-based) of proc(5)
+    if (i == 14) utime = std::stoull(field);
+    if (i == 15) stime = std::stoull(field);
+  }
+  return static_cast<double>(utime + stime) / static_cast<double>(sysconf(_SC_CLK_TCK));
+}
+
+// Context switches of every thread of a process (/proc/PID/task/TID/status).
+void AddSwitchesOf(pid_t pid, ProcessCost* cost) {
+  std::error_code ec;
+  for (const auto& task :
+       std::filesystem::directory_iterator("/proc/" + std::to_string(pid) + "/task", ec)) {
+    std::ifstream in(task.path() / "status");
+    std::string key;
+    std::uint64_t value = 0;
+    while (in >> key) {
+      if (key == "voluntary_ctxt_switches:" && in >> value) {
+        cost->voluntary += value;
+        cost->context_switches += value;
+      } else if (key == "nonvoluntary_ctxt_switches:" && in >> value) {
+        cost->context_switches += value;
+      }
+    }
+  }
+}
+
+}  // namespace
+
+ProcessCost CostOf(const std::vector<LaunchChild>& children) {
+  ProcessCost cost;
+  for (const auto& c : children) {
+    if (!c.running || c.pid <= 0) continue;
+    cost.cpu_seconds += CpuSecondsOf(c.pid);
+    AddSwitchesOf(c.pid, &cost);
+  }
+  return cost;
+}
+
+std::string EndReasonInLog(const std::string& path) {
+  std::ifstream in(path);
+  std::string line, reason;
+  while (std::getline(in, line)) {
+    const auto at = line.find(ddsbus::kRunEndedNote);
+    if (at == std::string::npos) continue;
+    const auto colon = line.find(": ", at);
+    if (colon != std::string::npos) reason = line.substr(colon + 2);
+  }
+  return reason;
 }
 
 std::string Describe(const LaunchChild& c) {

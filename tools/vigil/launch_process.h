@@ -37,6 +37,9 @@ std::string ExeDir();
 std::string CommandLine(const std::vector<std::string>& argv);
 /// The last non-empty line of a log; when there is none, says so (and whether the disk is full).
 std::string LastLine(const std::string& path);
+/// The end reason a member's log gives for the run ("completed", ...; ddsbus::kRunEndedNote),
+/// empty when it gives none.
+std::string EndReasonInLog(const std::string& path);
 /// "exit code N" or "killed by signal N".
 std::string Describe(const LaunchChild& c);
 /// Forks and executes `c.argv` with its log as stdout and stderr (appended when `append_log`).
@@ -45,6 +48,15 @@ void Spawn(LaunchChild& c, bool append_log = false);
 std::vector<std::string> RejoinArgv(const LaunchChild& c);
 /// A run id no other run has: wall-clock nanoseconds, host name and pid.
 std::string NewRunId();
+
+/// CPU time and context switches of processes, from /proc (what a set costs per step).
+struct ProcessCost {
+  double cpu_seconds = 0.0;            ///< user + system
+  std::uint64_t context_switches = 0;  ///< voluntary (wake-ups) + involuntary
+  std::uint64_t voluntary = 0;         ///< voluntary switches: a thread blocked and was woken
+};
+/// The summed cost so far of the running children (a child that has exited counts nothing).
+ProcessCost CostOf(const std::vector<LaunchChild>& children);
 
 /// The addresses of --peers (comma-separated IPv4 addresses); a UsageError names a bad one.
 std::vector<std::string> ParsePeers(const std::string& text);
