@@ -116,8 +116,6 @@ Validation MissionSpec::Validate() const {
   if (!finite_pos(runtime.mission_time) || runtime.mission_time / runtime.step > 1e7)
     return FieldError{"runtime.mission_time", "a number > 0 and at most 1e7 steps",
                       PrintNumber(runtime.mission_time)};
-  if (runtime.sensors_per_process < 1)
-    return FieldError{"runtime.sensors_per_process", "an integer >= 1", "0"};
   if (!finite_pos(runtime.step_timeout))
     return FieldError{"runtime.step_timeout", "a number of seconds > 0",
                       PrintNumber(runtime.step_timeout)};

@@ -61,7 +61,9 @@ struct RuntimeSpec {
   Variant variant = Variant::kCentral;
   double step = 0.1;
   double mission_time = 100.0;
-  std::uint32_t sensors_per_process = 1;
+  /// Stationary agents per vigil-sensor process; 0 (the scenario leaves it out): chosen by
+  /// SensorsPerProcess() from the set's size.
+  std::uint32_t sensors_per_process = 0;
   double step_timeout = 10.0;
   /// Seconds the world holds the clock for a lost logger before it ends the run ("logger lost").
   double logger_grace = 30.0;

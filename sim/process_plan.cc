@@ -33,10 +33,16 @@ std::string ParticipantName(Role role, const std::vector<std::uint32_t>& ids) {
   return n;
 }
 
+std::uint32_t SensorsPerProcess(const MissionSpec& spec) {
+  if (spec.runtime.sensors_per_process > 0) return spec.runtime.sensors_per_process;
+  const auto n = static_cast<std::uint32_t>(spec.stationary.size());
+  return std::max<std::uint32_t>(1, (n + kAutoSensorProcesses - 1) / kAutoSensorProcesses);
+}
+
 std::vector<ProcessSpec> PlanProcesses(const MissionSpec& spec) {
   std::vector<ProcessSpec> plan;
   plan.push_back({"world", Role::kWorld, {}});
-  const std::size_t per = std::max<std::uint32_t>(1, spec.runtime.sensors_per_process);
+  const std::size_t per = SensorsPerProcess(spec);
   for (std::size_t i = 0; i < spec.stationary.size(); i += per) {
     ProcessSpec p{"", Role::kSensor, {}};
     for (std::size_t j = i; j < std::min(spec.stationary.size(), i + per); ++j)

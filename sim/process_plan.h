@@ -4,7 +4,7 @@
 /// DDS process set (`vigil launch`: one process per entry) and the in-process run (one ProcessHost
 /// per entry), which is why both produce the same samples with the same sources and sequences.
 ///
-/// Central: world, sensor x ceil(n / sensors_per_process), agent x m, planner, logger.
+/// Central: world, sensor x ceil(n / SensorsPerProcess()), agent x m, planner, logger.
 /// Decentralized: the same without the planner.
 
 #include <cstdint>
@@ -31,6 +31,15 @@ struct ProcessSpec {
   Role role = Role::kWorld;
   std::vector<std::uint32_t> ids;  ///< stationary ids (sensor) or the mobile id (agent)
 };
+
+/// Most vigil-sensor processes a plan makes when the scenario leaves runtime.sensors_per_process
+/// out. Each participant costs every other one discovery traffic and a wake-up per sample it
+/// reads, so a set's cost grows faster than its size (docs/runtime.md has the measurements).
+inline constexpr std::uint32_t kAutoSensorProcesses = 8;
+
+/// runtime.sensors_per_process when the scenario gives it, else ceil(n / kAutoSensorProcesses)
+/// for n stationary agents (1 up to 8 of them: small sets keep one process per sensor).
+std::uint32_t SensorsPerProcess(const MissionSpec& spec);
 
 std::vector<ProcessSpec> PlanProcesses(const MissionSpec& spec);
 

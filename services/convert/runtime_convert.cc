@@ -48,7 +48,11 @@ sim::MissionSpec ToMissionSpec(const pb::Scenario& sc, const std::string& source
   // Absent fields take their documented defaults; a 0 given is refused by Validate().
   if (r.has_step()) s.runtime.step = r.step();
   if (r.has_mission_time()) s.runtime.mission_time = r.mission_time();
-  if (r.has_sensors_per_process()) s.runtime.sensors_per_process = r.sensors_per_process();
+  if (r.has_sensors_per_process()) {
+    if (r.sensors_per_process() < 1)
+      throw io::InputError(source, "runtime.sensors_per_process", "an integer >= 1, got 0");
+    s.runtime.sensors_per_process = r.sensors_per_process();
+  }
   if (r.has_step_timeout()) s.runtime.step_timeout = r.step_timeout();
   if (r.has_logger_grace()) s.runtime.logger_grace = r.logger_grace();
   for (int i = 0; i < r.faults_size(); ++i) {

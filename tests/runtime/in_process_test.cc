@@ -164,5 +164,39 @@ TEST(Runner, CancellationEndsTheRunAtAStepBoundary) {
   EXPECT_EQ(sink.samples.back().step, 10u);
 }
 
+// A scenario that leaves runtime.sensors_per_process out is packed for its size: one process per
+// stationary agent up to 8 of them, then at most 8 sensor processes (sim::kAutoSensorProcesses);
+// a scenario that gives it is planned as it says.
+TEST(ProcessPlan, ABigSetIsPackedUnlessTheScenarioSaysHowAndEverySensorHasOneProcess) {
+  auto spec = TeamSpec(sim::Variant::kCentral);
+  ASSERT_EQ(spec.runtime.sensors_per_process, 0u) << "the shipped scenario leaves it out";
+  EXPECT_EQ(sim::SensorsPerProcess(spec), 1u);
+  EXPECT_EQ(sim::PlanProcesses(spec).size(), 11u);
+  const auto six = spec.stationary;
+  spec.stationary.clear();
+  for (std::uint32_t i = 0; i < 40; ++i) {
+    auto s = six[i % six.size()];
+    s.id = i + 1;
+    spec.stationary.push_back(s);
+  }
+  EXPECT_EQ(sim::SensorsPerProcess(spec), 5u);
+  std::set<std::uint32_t> hosted;
+  int sensor_processes = 0;
+  for (const auto& p : sim::PlanProcesses(spec)) {
+    if (p.role != sim::Role::kSensor) continue;
+    ++sensor_processes;
+    EXPECT_LE(p.ids.size(), 5u) << p.name;
+    for (auto id : p.ids) EXPECT_TRUE(hosted.insert(id).second) << "sensor " << id << " twice";
+  }
+  EXPECT_EQ(sensor_processes, 8);
+  EXPECT_EQ(hosted.size(), 40u);
+  spec.runtime.sensors_per_process = 1;  // the scenario fixes it: one process each
+  EXPECT_EQ(sim::PlanProcesses(spec).size(), 45u);
+  spec.stationary.resize(41);
+  spec.stationary.back().id = 41;
+  spec.runtime.sensors_per_process = 0;
+  EXPECT_EQ(sim::SensorsPerProcess(spec), 6u) << "ceil(41 / 8)";
+}
+
 }  // namespace
 }  // namespace vigil
