@@ -55,16 +55,6 @@
         <durability>
           <kind>TRANSIENT_LOCAL</kind>
         </durability>
-        <liveliness>
-          <kind>AUTOMATIC</kind>
-          <lease_duration>
-            <sec>1</sec>
-          </lease_duration>
-          <announcement_period>
-            <sec>0</sec>
-            <nanosec>250000000</nanosec>
-          </announcement_period>
-        </liveliness>
         <data_sharing>
           <kind>OFF</kind>
         </data_sharing>
@@ -92,12 +82,6 @@
         <durability>
           <kind>VOLATILE</kind>
         </durability>
-        <liveliness>
-          <kind>AUTOMATIC</kind>
-          <lease_duration>
-            <sec>1</sec>
-          </lease_duration>
-        </liveliness>
         <data_sharing>
           <kind>OFF</kind>
         </data_sharing>
@@ -123,12 +107,6 @@
         <durability>
           <kind>TRANSIENT_LOCAL</kind>
         </durability>
-        <liveliness>
-          <kind>AUTOMATIC</kind>
-          <lease_duration>
-            <sec>1</sec>
-          </lease_duration>
-        </liveliness>
         <data_sharing>
           <kind>OFF</kind>
         </data_sharing>

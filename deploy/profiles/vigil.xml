@@ -63,16 +63,6 @@
         <durability>
           <kind>TRANSIENT_LOCAL</kind>
         </durability>
-        <liveliness>
-          <kind>AUTOMATIC</kind>
-          <lease_duration>
-            <sec>1</sec>
-          </lease_duration>
-          <announcement_period>
-            <sec>0</sec>
-            <nanosec>250000000</nanosec>
-          </announcement_period>
-        </liveliness>
         <data_sharing>
           <kind>OFF</kind>
         </data_sharing>
@@ -100,12 +90,6 @@
         <durability>
           <kind>VOLATILE</kind>
         </durability>
-        <liveliness>
-          <kind>AUTOMATIC</kind>
-          <lease_duration>
-            <sec>1</sec>
-          </lease_duration>
-        </liveliness>
         <data_sharing>
           <kind>OFF</kind>
         </data_sharing>
@@ -131,12 +115,6 @@
         <durability>
           <kind>TRANSIENT_LOCAL</kind>
         </durability>
-        <liveliness>
-          <kind>AUTOMATIC</kind>
-          <lease_duration>
-            <sec>1</sec>
-          </lease_duration>
-        </liveliness>
         <data_sharing>
           <kind>OFF</kind>
         </data_sharing>

@@ -148,6 +148,25 @@ int Launch(const std::vector<std::string>& args) {
   }
   const LaunchSecurity security = PrepareSecurity(spec, secure_dir, insecure, out_dir, external);
   if (security.enabled && !p.Given("discovery-timeout")) discovery_timeout = 120;
+  // A big one-host set gets a Discovery Server of its own (plain sets: DDS Security with a
+  // Discovery Server aborts in Fast DDS 2.9.1, docs/hosts.md); the launcher and a viewer count.
+  LaunchChild own_server;
+  const std::size_t participants = here.size() + 2;
+  if (discovery_server.empty() && peers.empty() && only.empty()) {
+    if (security.enabled && participants > kInitialPeersRange)
+      throw cli::UsageError(
+          "a secure set of " + std::to_string(participants) +
+          " participants is too big for one host's initial-peer discovery (at most " +
+          std::to_string(kInitialPeersRange) +
+          "), and DDS Security with a Discovery Server aborts in Fast DDS 2.9.1: pack its "
+          "stationary agents (runtime.sensors_per_process) or run it --insecure");
+    if (!security.enabled && participants > kOwnDiscoveryServerAbove) {
+      own_server = OwnDiscoveryServer(11811 + domain, out_dir + "/logs/discovery_server.log");
+      Spawn(own_server);
+      discovery_server = "127.0.0.1:" + std::to_string(11811 + domain);
+      setenv("ROS_DISCOVERY_SERVER", discovery_server.c_str(), 1);
+    }
+  }
   // A pause shorter than the step timeout is survived: nobody may drop a silent process sooner.
   const std::string lease = PrintNumber(spec.runtime.step_timeout + 2);
 
@@ -275,7 +294,12 @@ int Launch(const std::vector<std::string>& args) {
     std::cerr << "; " << spec.stationary.size() << " stationary agents, " << per
               << " per vigil-sensor"
               << (spec.runtime.sensors_per_process == 0 ? " (chosen for the set's size)" : "");
-  if (!discovery_server.empty()) std::cerr << "; discovery server " << discovery_server;
+  if (!discovery_server.empty())
+    std::cerr << "; discovery server " << discovery_server
+              << (own_server.pid > 0
+                      ? " (the set's own: more than " + std::to_string(kOwnDiscoveryServerAbove) +
+                            " participants)"
+                      : "");
   if (!peers.empty()) std::cerr << "; peers " << peers_text;
   if (!spec.runtime.faults.empty())
     std::cerr << ", " << spec.runtime.faults.size() << " scheduled faults";
@@ -324,7 +348,12 @@ int Launch(const std::vector<std::string>& args) {
   for (;;) {
     int status = 0;
     pid_t pid;
-    while ((pid = waitpid(-1, &status, WNOHANG)) > 0)
+    while ((pid = waitpid(-1, &status, WNOHANG)) > 0) {
+      if (pid == own_server.pid && own_server.running) {
+        own_server.running = false, own_server.status = status;
+        std::cerr << "vigil launch: the set's discovery server exited (" << Describe(own_server)
+                  << "): " << LastLine(own_server.log) << "\n";
+      }
       for (auto& c : children) {
         if (c.pid != pid || !c.running) continue;
         c.running = false, c.status = status;
@@ -367,6 +396,7 @@ int Launch(const std::vector<std::string>& args) {
           restart(c, "respawned");
         }
       }
+    }
     const auto now = Clock::now();
     if (run_id.empty())
       bus->With([&](ddsbus::Received& rx) {
@@ -480,6 +510,10 @@ int Launch(const std::vector<std::string>& args) {
     waitpid(viewer.pid, nullptr, 0);
   }
   const bool left = ddsbus::DdsTransport::Leave(std::move(bus), 5.0);
+  if (own_server.running) {  // last: everyone else has left the domain
+    kill(own_server.pid, SIGTERM);
+    waitpid(own_server.pid, nullptr, 0);
+  }
   const double wall = std::chrono::duration<double>(Clock::now() - start).count();
   const auto shm_left = shm::RemoveLeftovers(shm_before, 0.0);
 

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -146,6 +147,25 @@ std::vector<std::string> RejoinArgv(const LaunchChild& c) {
   if (c.role == sim::Role::kAgent || c.role == sim::Role::kSensor)
     argv.insert(argv.end(), {"--join", "1"});
   return argv;
+}
+
+LaunchChild OwnDiscoveryServer(int port, const std::string& log) {
+  LaunchChild c;
+  c.name = "discovery server";
+  c.log = log;
+  const char* path = std::getenv("PATH");
+  std::stringstream dirs(path == nullptr ? "/usr/bin" : path);
+  std::string dir;
+  while (std::getline(dirs, dir, ':')) {
+    const std::string exe = dir + "/fast-discovery-server";
+    if (::access(exe.c_str(), X_OK) == 0) {
+      c.argv = {exe, "-i", "0", "-l", "127.0.0.1", "-p", std::to_string(port)};
+      return c;
+    }
+  }
+  throw cli::UsageError(
+      "this set needs a Discovery Server and fast-discovery-server is not installed (apt-get "
+      "install fastdds-tools, or run bash deploy/setup.sh)");
 }
 
 std::string NewRunId() {

@@ -58,6 +58,19 @@ struct ProcessCost {
 /// The summed cost so far of the running children (a child that has exited counts nothing).
 ProcessCost CostOf(const std::vector<LaunchChild>& children);
 
+/// Participants on one host above which a set started without --discovery-server, --peers or
+/// --only gets a Discovery Server of its own: simple discovery costs every participant an
+/// announcement to every other one (and to every port of the initial peer range) twice a second,
+/// which grows with the square of the set's size (docs/runtime.md, "Cost and scale").
+inline constexpr std::size_t kOwnDiscoveryServerAbove = 32;
+/// The profiles' maxInitialPeersRange: simple discovery on one host finds at most this many
+/// participants (participant ids 0..63), so a bigger set must use a Discovery Server.
+inline constexpr std::size_t kInitialPeersRange = 64;
+/// `fast-discovery-server` (Debian's fastdds-tools) for a set's own Discovery Server on
+/// 127.0.0.1:`port`, logging to `log`; its pid is set by Spawn. Throws cli::UsageError when the
+/// program is not installed.
+LaunchChild OwnDiscoveryServer(int port, const std::string& log);
+
 /// The addresses of --peers (comma-separated IPv4 addresses); a UsageError names a bad one.
 std::vector<std::string> ParsePeers(const std::string& text);
 
