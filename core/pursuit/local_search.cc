@@ -107,7 +107,7 @@ PlanResult LocalSearch(const PursuitProblem& problem, const PlanRequest& request
   const auto start = std::chrono::steady_clock::now();
   PlanResult r;
   const InterceptionModel interception =
-      BuildInterception(problem, request, stop, &r.intruder_paths);
+      BuildInterception(problem, request, stop, &r.intruder_paths, &r.belief);
   const Evaluator eval(problem, request.state, interception);
   Rng rng = MakeRng(seed, 0x10ca15ea4c4ULL);
   std::vector<int> options;

@@ -28,7 +28,7 @@ PlanResult MobileAgentsAction(const PursuitProblem& problem, const PlanRequest& 
   const auto start = std::chrono::steady_clock::now();
   PlanResult r;
   const InterceptionModel interception =
-      BuildInterception(problem, request, stop, &r.intruder_paths);
+      BuildInterception(problem, request, stop, &r.intruder_paths, &r.belief);
   const double t_end = request.state.time + problem.search_depth;
   const double inf = std::numeric_limits<double>::infinity();
 

@@ -68,7 +68,8 @@ const char* PlannerName(PlannerKind kind) {
 }
 
 InterceptionModel BuildInterception(const PursuitProblem& problem, const PlanRequest& request,
-                                    const StopCondition& stop, std::size_t* path_count) {
+                                    const StopCondition& stop, std::size_t* path_count,
+                                    PathSummary* belief) {
   if (request.latest.node < 0) {
     if (path_count) *path_count = 0;
     return {};
@@ -77,6 +78,8 @@ InterceptionModel BuildInterception(const PursuitProblem& problem, const PlanReq
   const PathSet paths = GeneratePaths(problem.roads, problem.intruder, request.latest,
                                       request.empty_queries, t_f, problem.paths, stop);
   if (path_count) *path_count = paths.paths.size();
+  if (belief != nullptr && request.belief_paths > 0)
+    *belief = SummarizePaths(paths, request.belief_paths, problem.roads.node_count());
   return InterceptionModel(paths, problem.intruder.speed(), problem.roads.node_count());
 }
 

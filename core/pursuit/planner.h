@@ -12,6 +12,7 @@
 
 #include "core/common/solve_status.h"
 #include "core/common/stop_condition.h"
+#include "core/pursuit/path_summary.h"
 #include "core/pursuit/pursuit_problem.h"
 
 namespace vigil::pursuit {
@@ -22,6 +23,10 @@ struct PlanRequest {
   TeamState state;
   Detection latest;
   std::vector<EmptyQuery> empty_queries;
+  /// K > 0: the result carries the summary of the path set the planner generated
+  /// (PlanResult::belief, SummarizePaths with K paths) for observers; 0: no summary. The plan
+  /// itself never depends on it.
+  std::size_t belief_paths = 0;
 };
 
 /// The problem of one decision: the pursuit problem and what the central authority knows now.
@@ -50,6 +55,9 @@ struct PlanResult : SolveSummary {
   double cost = 0.0;               ///< its cost (3.53)
   double plan_end = 0.0;           ///< tau at the end of the sequence
   std::size_t intruder_paths = 0;  ///< |S| used
+  /// The path set's summary when request.belief_paths > 0 and a set was generated (a detection
+  /// was known; `generated` says so).
+  PathSummary belief;
 };
 
 /// Plans one decision with options.planner. Returns an action for every idle agent whatever the
@@ -65,9 +73,12 @@ PlanResult Solve(const PlanProblem& problem, const PlanOptions& options,
 const char* PlannerName(PlannerKind kind);
 
 /// Paths (Algorithm 3.6) for a request, up to the end of the longest sequence the planners can
-/// produce (tau + t_search + the longest leg), and the interception model built on them.
+/// produce (tau + t_search + the longest leg), and the interception model built on them. With
+/// `belief` and request.belief_paths > 0, also the set's SummarizePaths (left untouched when no
+/// detection is known: no set is generated).
 InterceptionModel BuildInterception(const PursuitProblem& problem, const PlanRequest& request,
-                                    const StopCondition& stop, std::size_t* path_count);
+                                    const StopCondition& stop, std::size_t* path_count,
+                                    PathSummary* belief = nullptr);
 
 /// Sum of the slack at `root` of the stationary agents the first action sends idle agents to (or
 /// keeps them loitering at); the base counts as its largest deadline. Smaller = more urgent.
