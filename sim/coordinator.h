@@ -63,6 +63,12 @@ class Coordinator {
   /// later ones see earlier ones' claims. An agent may get no command (it waits a step).
   virtual std::vector<AgentCommand> Decide(const Knowledge& k,
                                            const std::vector<std::uint32_t>& deciding) = 0;
+  /// Topics the coordinator publishes besides AgentCommand when it runs in the planner (e.g. the
+  /// pursuit authority's PursuitBelief). Default: none.
+  virtual std::vector<Topic> Publications() const { return {}; }
+  /// Called by the planner every step after Decide (whether or not anyone decided): publishes
+  /// what the coordinator reports on Publications(). Must be deterministic. Default: nothing.
+  virtual void Report(const Knowledge&, Outbox&) {}
 };
 
 }  // namespace vigil::sim

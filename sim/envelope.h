@@ -14,6 +14,7 @@
 #include <variant>
 
 #include "sim/msg/agent.h"
+#include "sim/msg/belief.h"
 #include "sim/msg/clock.h"
 #include "sim/msg/mission.h"
 #include "sim/msg/sensor.h"
@@ -22,7 +23,7 @@ namespace vigil::sim {
 
 /// Alternatives in Topic order: index() == static_cast<int>(topic).
 using Payload = std::variant<Clock, StepDone, AgentState, AgentCommand, SensorQuery, SensorReport,
-                             WorldState, MissionEvent>;
+                             WorldState, MissionEvent, PursuitBelief>;
 
 inline Topic TopicOf(const Payload& p) { return static_cast<Topic>(p.index()); }
 

@@ -16,9 +16,9 @@ std::int64_t WallNanos() {
 }
 
 const char* TopicName(Topic topic) {
-  static const char* names[kTopicCount] = {"Clock",        "StepDone",    "AgentState",
-                                           "AgentCommand", "SensorQuery", "SensorReport",
-                                           "WorldState",   "MissionEvent"};
+  static const char* names[kTopicCount] = {"Clock",        "StepDone",     "AgentState",
+                                           "AgentCommand", "SensorQuery",  "SensorReport",
+                                           "WorldState",   "MissionEvent", "PursuitBelief"};
   return names[static_cast<int>(topic)];
 }
 

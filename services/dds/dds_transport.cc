@@ -325,6 +325,8 @@ fdds::TypeSupport TypeOf(sim::Topic t) {
       return fdds::TypeSupport(new vigil_idl::WorldStatePubSubType());
     case sim::Topic::kMissionEvent:
       return fdds::TypeSupport(new vigil_idl::MissionEventPubSubType());
+    case sim::Topic::kPursuitBelief:
+      return fdds::TypeSupport(new vigil_idl::PursuitBeliefPubSubType());
   }
   return fdds::TypeSupport();
 }
@@ -347,6 +349,8 @@ std::unique_ptr<fdds::DataReaderListener> ListenerOf(DdsTransport::Impl* impl, s
       return std::make_unique<SampleListener<vigil_idl::WorldState>>(impl, t);
     case sim::Topic::kMissionEvent:
       return std::make_unique<SampleListener<vigil_idl::MissionEvent>>(impl, t);
+    case sim::Topic::kPursuitBelief:
+      return std::make_unique<SampleListener<vigil_idl::PursuitBelief>>(impl, t);
   }
   return nullptr;
 }

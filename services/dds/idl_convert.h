@@ -1,8 +1,8 @@
 #pragma once
 /// \file
 /// IDL-generated DDS types (vigil_idl) <-> the runtime's plain message structs, one .cc per message
-/// family (idl_convert_{clock,agent,sensor,mission}.cc). Lossless both ways: a sample read from DDS
-/// equals the one published, which the DDS/in-process determinism test relies on.
+/// family (idl_convert_{clock,agent,sensor,mission,belief}.cc). Lossless both ways: a sample read
+/// from DDS equals the one published, which the DDS/in-process determinism test relies on.
 
 #include <cstdint>
 #include <string>
@@ -40,10 +40,14 @@ vigil_idl::WorldState ToIdl(const sim::Envelope& e, const sim::WorldState& m);
 vigil_idl::MissionEvent ToIdl(const sim::Envelope& e, const sim::MissionEvent& m);
 sim::Envelope FromIdl(const vigil_idl::WorldState& m);
 sim::Envelope FromIdl(const vigil_idl::MissionEvent& m);
+// belief family (the pursuit authority's path belief)
+vigil_idl::PursuitBelief ToIdl(const sim::Envelope& e, const sim::PursuitBelief& m);
+sim::Envelope FromIdl(const vigil_idl::PursuitBelief& m);
 
 /// MissionConfig.protocol_version of this build (2: Clock.dropped/joined/resume, vigil/Control;
-/// 3: every writer publishes in the partition named like its participant, readers check it).
-inline constexpr std::uint32_t kProtocolVersion = 3;
+/// 3: every writer publishes in the partition named like its participant, readers check it;
+/// 4: topic 8, vigil/PursuitBelief, so Clock.expected and StepDone.published have 9 counts).
+inline constexpr std::uint32_t kProtocolVersion = 4;
 
 /// The run's configuration as the world announces it (MissionConfig topic).
 struct RunConfig {

@@ -81,6 +81,19 @@ struct ToPb {
     p->set_kind(static_cast<std::uint32_t>(m.kind)), p->set_agent(m.agent), p->set_node(m.node);
     p->set_time(m.time), p->set_value(m.value), p->set_slack(m.slack), p->set_text(m.text);
   }
+  void operator()(const sim::PursuitBelief& b) const {
+    auto* p = r->mutable_pursuit_belief();
+    p->set_detection_node(b.detection_node), p->set_detection_time(b.detection_time);
+    p->set_paths_time(b.paths_time), p->set_origin_node(b.origin_node);
+    p->set_origin_time(b.origin_time), p->set_path_count(b.path_count);
+    p->set_truncated(b.truncated);
+    for (const auto& path : b.paths) {
+      auto* q = p->add_paths();
+      for (const std::int32_t n : path.nodes) q->add_nodes(n);
+      q->set_probability(path.probability);
+    }
+    for (const double m : b.node_mass) p->add_node_mass(m);
+  }
 };
 }  // namespace
 
@@ -150,6 +163,19 @@ bool FromRecord(const pb::Record& r, sim::Envelope* e) {
                                      p.value(),
                                      p.slack(),
                                      p.text()};
+      return true;
+    }
+    case pb::Record::kPursuitBelief: {
+      const auto& p = r.pursuit_belief();
+      sim::PursuitBelief b;
+      b.detection_node = p.detection_node(), b.detection_time = p.detection_time();
+      b.paths_time = p.paths_time(), b.origin_node = p.origin_node();
+      b.origin_time = p.origin_time(), b.path_count = p.path_count();
+      b.truncated = p.truncated();
+      for (const auto& q : p.paths())
+        b.paths.push_back({{q.nodes().begin(), q.nodes().end()}, q.probability()});
+      b.node_mass.assign(p.node_mass().begin(), p.node_mass().end());
+      e->payload = std::move(b);
       return true;
     }
     default:

@@ -5,6 +5,12 @@ namespace vigil::sim {
 PlannerComponent::PlannerComponent(const MissionSpec& spec, const Mission& mission)
     : tracker_(spec), coordinator_(mission.MakeCoordinator(spec)) {}
 
+std::vector<Topic> PlannerComponent::Publications() const {
+  std::vector<Topic> v{Topic::kAgentCommand};
+  for (const Topic t : coordinator_->Publications()) v.push_back(t);
+  return v;
+}
+
 void PlannerComponent::Step(const StepContext& ctx, std::span<const Envelope> inbox, Outbox& out) {
   if (ctx.final) return;
   tracker_.Membership(ctx);
@@ -21,12 +27,14 @@ void PlannerComponent::Step(const StepContext& ctx, std::span<const Envelope> in
   }
   for (const auto& [id, sent] : commanded_at_)
     if (sent.first + 1 == ctx.step && k.agents.count(id)) k.agents[id].destination = sent.second;
-  if (deciding.empty()) return;
-  for (auto c : coordinator_->Decide(k, deciding)) {
-    commanded_at_[c.agent] = {ctx.step, c.destination};
-    c.sent_wall_ns = WallNanos();
-    out.Publish(c);
+  if (!deciding.empty()) {
+    for (auto c : coordinator_->Decide(k, deciding)) {
+      commanded_at_[c.agent] = {ctx.step, c.destination};
+      c.sent_wall_ns = WallNanos();
+      out.Publish(c);
+    }
   }
+  coordinator_->Report(k, out);
 }
 
 }  // namespace vigil::sim

@@ -17,7 +17,8 @@ class PlannerComponent : public Component {
   std::vector<Topic> Subscriptions() const override {
     return {Topic::kAgentState, Topic::kSensorReport, Topic::kMissionEvent};
   }
-  std::vector<Topic> Publications() const override { return {Topic::kAgentCommand}; }
+  /// AgentCommand, and what the mission's coordinator reports (Coordinator::Publications).
+  std::vector<Topic> Publications() const override;
   void Step(const StepContext& ctx, std::span<const Envelope> inbox, Outbox& out) override;
 
  private:

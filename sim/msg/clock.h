@@ -27,8 +27,9 @@ enum class Topic : std::uint8_t {
   kSensorReport = 5,
   kWorldState = 6,
   kMissionEvent = 7,
+  kPursuitBelief = 8,
 };
-inline constexpr int kTopicCount = 8;
+inline constexpr int kTopicCount = 9;
 
 /// Samples per topic (index = Topic).
 using TopicCounts = std::array<std::uint32_t, kTopicCount>;

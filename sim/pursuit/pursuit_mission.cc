@@ -71,6 +71,7 @@ PlanResult PursuitCoordinator::Decide(const TeamState& state) {
   request.state = state;
   request.latest = authority_.latest();
   request.empty_queries = authority_.empty_queries();
+  request.belief_paths = belief_paths_;
   const PlanOptions options{
       config_.planner,
       DeriveSeed(config_.seed, 0x9a11e5ULL + static_cast<std::uint64_t>(decisions_))};
@@ -81,6 +82,7 @@ PlanResult PursuitCoordinator::Decide(const TeamState& state) {
     stop = StopCondition::AnyOf({stop, StopCondition::AfterSeconds(config_.planner_seconds)});
   PlanResult result = Solve({problem_, request}, options, stop);
   if (config_.on_decision) config_.on_decision(request, result);
+  if (belief_paths_ > 0) belief_ = result.belief, belief_time_ = state.time;
   return result;
 }
 

@@ -111,12 +111,23 @@ class PursuitCoordinator {
   void Captured(int node, double time) { authority_.OnCapture(node, time); }
   const pursuit::CentralAuthority& authority() const { return authority_; }
   int decisions() const { return decisions_; }
+  /// From now on, every decision keeps the summary of the path set it generated with the `k`
+  /// most probable paths (0: none, the default). The plans do not change.
+  void KeepBelief(std::size_t k) { belief_paths_ = k; }
+  /// The summary of the latest decision's path set (`generated` false before the first decision
+  /// and after one made with no detection known).
+  const pursuit::PathSummary& belief() const { return belief_; }
+  /// The time of the latest decision (-1 before the first).
+  double belief_time() const { return belief_time_; }
 
  private:
   const pursuit::PursuitProblem& problem_;
   PursuitMissionConfig config_;
   pursuit::CentralAuthority authority_;
   int decisions_ = 0;
+  std::size_t belief_paths_ = 0;
+  pursuit::PathSummary belief_;
+  double belief_time_ = -1.0;
 };
 
 /// Algorithm 3.5 in one process.

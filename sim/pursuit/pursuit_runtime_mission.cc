@@ -103,7 +103,9 @@ PursuitRuntimeCoordinator::PursuitRuntimeCoordinator(const MissionSpec& spec)
       setup_(SetupOf(spec)),
       coordinator_(setup_.problem, setup_.config),
       latest_(static_cast<std::size_t>(setup_.problem.stationary_count())),
-      answered_(static_cast<std::size_t>(setup_.problem.stationary_count()), -1.0) {}
+      answered_(static_cast<std::size_t>(setup_.problem.stationary_count()), -1.0) {
+  coordinator_.KeepBelief(kBeliefPaths);
+}
 
 int PursuitRuntimeCoordinator::NodeOf(std::int32_t id) const {
   return ProblemNode(spec_, setup_, id);
@@ -195,6 +197,33 @@ std::vector<AgentCommand> PursuitRuntimeCoordinator::Decide(
   }
   return commands;
 }
+
+PursuitBelief PursuitRuntimeCoordinator::Belief() const {
+  PursuitBelief b;
+  const pursuit::Detection& latest = coordinator_.authority().latest();
+  if (latest.node >= 0) b.detection_node = IdOf(latest.node), b.detection_time = latest.time;
+  b.paths_time = coordinator_.belief_time();
+  const pursuit::PathSummary& s = coordinator_.belief();
+  b.node_mass.assign(spec_.stationary.size(), 0.0);
+  if (!s.generated) return b;
+  if (s.origin_node >= 0) b.origin_node = IdOf(s.origin_node);
+  b.origin_time = s.origin_time;
+  b.path_count = s.path_count;
+  b.truncated = s.truncated;
+  for (const auto& p : s.top) {
+    BeliefPath path{{}, p.probability};
+    for (const int n : p.nodes) path.nodes.push_back(IdOf(n));
+    b.paths.push_back(std::move(path));
+  }
+  for (std::size_t i = 0; i < spec_.stationary.size(); ++i) {
+    const int node = NodeOf(static_cast<std::int32_t>(spec_.stationary[i].id));
+    if (node >= 0 && static_cast<std::size_t>(node) < s.node_mass.size())
+      b.node_mass[i] = s.node_mass[static_cast<std::size_t>(node)];
+  }
+  return b;
+}
+
+void PursuitRuntimeCoordinator::Report(const Knowledge&, Outbox& out) { out.Publish(Belief()); }
 
 std::unique_ptr<Coordinator> PursuitRuntimeMission::MakeCoordinator(const MissionSpec& spec) const {
   return std::make_unique<PursuitRuntimeCoordinator>(spec);

@@ -50,6 +50,14 @@ class PursuitRuntimeCoordinator : public Coordinator {
   std::vector<AgentCommand> Decide(const Knowledge& k,
                                    const std::vector<std::uint32_t>& deciding) override;
   int decisions() const { return coordinator_.decisions(); }
+  /// PursuitBelief, every step.
+  std::vector<Topic> Publications() const override { return {Topic::kPursuitBelief}; }
+  /// The authority's latest detection and the summary of the last path set a decision generated
+  /// (kBeliefPaths most probable paths, the pass mass of every stationary agent): no second path
+  /// generation, so between decisions the paths are the last decision's.
+  void Report(const Knowledge& k, Outbox& out) override;
+  /// The belief Report publishes now.
+  PursuitBelief Belief() const;
 
  private:
   int NodeOf(std::int32_t id) const;  ///< scenario node id -> problem node

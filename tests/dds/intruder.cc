@@ -151,6 +151,7 @@ int main(int argc, char** argv) {
   topic("vigil/SensorReport", new vigil_idl::SensorReportPubSubType());
   topic("vigil/WorldState", new vigil_idl::WorldStatePubSubType());
   topic("vigil/MissionEvent", new vigil_idl::MissionEventPubSubType());
+  topic("vigil/PursuitBelief", new vigil_idl::PursuitBeliefPubSubType());
   topic("vigil/Control", new vigil_idl::ControlPubSubType());
 
   // Read everything (the whole scenario is in MissionConfig).
@@ -176,6 +177,7 @@ int main(int argc, char** argv) {
   read("vigil/SensorReport", new Counter<vigil_idl::SensorReport>, "vigil_reader");
   read("vigil/WorldState", new Counter<vigil_idl::WorldState>, "vigil_reader");
   read("vigil/MissionEvent", new Counter<vigil_idl::MissionEvent>, "vigil_reader");
+  read("vigil/PursuitBelief", new Counter<vigil_idl::PursuitBelief>, "vigil_reader");
   read("vigil/Control", new Counter<vigil_idl::Control>, "vigil_control_reader");
 
   // The attacks: each writer publishes in the partition its forged source claims (or, for the

@@ -6,11 +6,30 @@
 #include <fstream>
 
 #include "services/io/input_error.h"
+#include "services/io/record_codec.h"
 #include "services/io/recording.h"
 #include "tests/support/test_support.h"
 
 namespace vigil {
 namespace {
+
+TEST(Recording, APursuitBeliefRecordsAndReadsBackWhole) {
+  sim::PursuitBelief b;
+  b.detection_node = 4, b.detection_time = 2.25, b.paths_time = 2.5, b.origin_node = 4;
+  b.origin_time = 2.25, b.path_count = 1234, b.truncated = true;
+  b.paths = {{{4, 1, 0}, 0.5}, {{4, 2}, 0.125}};
+  b.node_mass = {0.5, 0.125, 0.0, 1.0};
+  sim::Envelope e;
+  e.step = 50, e.time = 2.5, e.source = "planner", e.seq = 77, e.payload = b;
+  const pb::Record r = io::ToRecord(e);
+  EXPECT_EQ(r.topic(), 8u);
+  EXPECT_TRUE(r.has_pursuit_belief());
+  sim::Envelope back;
+  ASSERT_TRUE(io::FromRecord(r, &back));
+  EXPECT_EQ(back.topic(), sim::Topic::kPursuitBelief);
+  EXPECT_EQ(std::get<sim::PursuitBelief>(back.payload), b);
+  EXPECT_EQ(back.source, "planner");
+}
 
 TEST(Recording, RunWritesACompleteRecordingAndManifest) {
   test::ScratchDir dir("rec");

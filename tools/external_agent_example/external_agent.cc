@@ -51,8 +51,9 @@ enum {
   kAgentCommandTopic = 3,
   kSensorQueryTopic = 4,
   kStepDoneTopic = 1,
-  kTopics = 8
+  kTopics = 9  // protocol 4: Clock, StepDone, ..., MissionEvent, PursuitBelief
 };
+const std::uint32_t kProtocol = 4;
 
 // What the readers received, guarded by one mutex.
 struct Inbox {
@@ -229,9 +230,9 @@ int main(int argc, char** argv) {
       std::lock_guard<std::mutex> lock(in.mu);
       cfg = in.config;
     }
-    if (cfg.protocol_version() != 3) {
-      std::fprintf(stderr, "%s: the world speaks protocol %u; this example speaks 3\n", me.c_str(),
-                   cfg.protocol_version());
+    if (cfg.protocol_version() != kProtocol) {
+      std::fprintf(stderr, "%s: the world speaks protocol %u; this example speaks %u\n", me.c_str(),
+                   cfg.protocol_version(), kProtocol);
       return 2;
     }
     const vigil_idl::MobileConfig* mine = nullptr;
