@@ -32,6 +32,21 @@ const char* EventName(sim::EventKind k) {
 
 constexpr std::size_t kEventsShown = 60;
 
+nlohmann::json BeliefJson(const sim::PursuitBelief& b) {
+  nlohmann::json paths = nlohmann::json::array();
+  for (const auto& p : b.paths)
+    paths.push_back({{"nodes", p.nodes}, {"probability", p.probability}});
+  return {{"detection_node", b.detection_node},
+          {"detection_time", b.detection_time},
+          {"paths_time", b.paths_time},
+          {"origin_node", b.origin_node},
+          {"origin_time", b.origin_time},
+          {"path_count", b.path_count},
+          {"truncated", b.truncated},
+          {"paths", paths},
+          {"node_mass", b.node_mass}};
+}
+
 }  // namespace
 
 MissionView::MissionView(const sim::MissionSpec& spec)
@@ -67,7 +82,16 @@ void MissionView::Add(const sim::Envelope& e) {
   } else if (const auto* w = std::get_if<sim::WorldState>(&e.payload)) {
     if (w->slack.size() == slack_.size()) slack_ = w->slack;
     truth_ = w->truth;
+    if (w->truth.size() >= 2 && spec_.runtime.mission == "pursuit")
+      intruder_ = {{"node", w->truth[w->truth.size() - 2]}, {"time", w->truth.back()}};
+  } else if (const auto* b = std::get_if<sim::PursuitBelief>(&e.payload)) {
+    if (belief_.is_null() || e.step >= belief_step_)
+      belief_ = BeliefJson(*b), belief_step_ = e.step;
   } else if (const auto* m = std::get_if<sim::MissionEvent>(&e.payload)) {
+    if (m->kind == sim::EventKind::kMission) {
+      if (m->text == sim::kIntruderEnter) intruder_ = {{"node", m->node}, {"time", m->time}};
+      if (m->text == sim::kIntruderCaptured || m->text == sim::kIntruderLost) intruder_ = nullptr;
+    }
     if (m->kind == sim::EventKind::kDeadlineMissed) {
       const int i = spec_.StationaryIndex(static_cast<std::uint32_t>(std::max(0, m->node)));
       if (i >= 0) ++missed_[static_cast<std::size_t>(i)];
@@ -152,6 +176,8 @@ nlohmann::json MissionView::Frame() const {
           {"agents", agents},
           {"stationary", stationary},
           {"truth", truth_},
+          {"intruder", intruder_},
+          {"belief", belief_},
           {"events", nlohmann::json(std::vector<nlohmann::json>(events_.begin(), events_.end()))},
           {"lost", lost_},
           {"metrics",

@@ -4,8 +4,9 @@
 /// a set, or read back from a recording): the map (base, stationary agents with their deadlines,
 /// the pursuit mission's roads), and per step a frame with every agent's position, heading,
 /// destination and fuel, each stationary agent's slack against its deadline, the intruder's true
-/// position, the event log and the run's metrics so far (sim::MetricsAccumulator, the same the
-/// summary of a run uses). Frames are JSON for the page in services/view/web/.
+/// position, the pursuit authority's path belief (vigil/PursuitBelief), the event log and the
+/// run's metrics so far (sim::MetricsAccumulator, the same the summary of a run uses). Frames are
+/// JSON for the page in services/view/web/.
 
 #include <cstdint>
 #include <deque>
@@ -32,7 +33,11 @@ class MissionView {
   /// agents[{id,name,speed,fuel_capacity}], roads[[a,b]...] (node ids, 0 = the base)}.
   nlohmann::json Map() const;
   /// The state after the latest step seen: {step, time, agents[...], stationary[...], truth,
-  /// events[...] (the newest 60, each with its number), metrics{...}, lost[...], wall_ns}.
+  /// intruder (null or {node, time}: where the intruder last passed, from the world's ground
+  /// truth), belief (null or the latest PursuitBelief: {detection_node, detection_time,
+  /// paths_time, origin_node, origin_time, path_count, truncated, paths[{nodes, probability}],
+  /// node_mass[]}), events[...] (the newest 60, each with its number), metrics{...}, lost[...],
+  /// wall_ns}.
   nlohmann::json Frame() const;
   /// The latest step seen (0 before any sample).
   std::uint64_t step() const { return step_; }
@@ -52,6 +57,9 @@ class MissionView {
   std::vector<double> slack_;
   std::vector<std::uint32_t> missed_;  ///< deadlines missed so far, per stationary agent
   std::vector<double> truth_;
+  nlohmann::json intruder_;  ///< null or {node, time}
+  nlohmann::json belief_;    ///< null or the latest PursuitBelief as Frame() shows it
+  std::uint64_t belief_step_ = 0;
   std::deque<nlohmann::json> events_;
   std::uint64_t event_count_ = 0;
   std::vector<std::string> lost_;

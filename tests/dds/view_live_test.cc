@@ -58,6 +58,11 @@ TEST_P(ViewLive, ABrowserSeesEveryAgentAndTheStepAdvance) {
   EXPECT_EQ(Count(first, "class=\"agent\""), c.agents) << first.substr(0, 2000);
   EXPECT_EQ(Count(first, "class=\"node stationary "), c.stationary);
   EXPECT_NE(first.find(">live<"), std::string::npos);
+  // The pursuit authority's belief reaches the page (one PursuitBelief per step from the planner).
+  if (c.scenario.find("pursuit") != std::string::npos) {
+    EXPECT_NE(first.find("id=\"belief-legend\">belief: "), std::string::npos)
+        << first.substr(0, 2000);
+  }
   const auto second = PageDom(url, 1500);
   EXPECT_GT(Shown(second, "step"), Shown(first, "step")) << "the live step does not advance";
   std::cout << c.scenario << ": the page showed " << Shown(second, "fps") << " frames/s, lag "

@@ -7,9 +7,12 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <set>
 #include <thread>
 
 #include "services/convert/runtime_convert.h"
+#include "services/io/record_codec.h"
+#include "services/io/recording.h"
 #include "services/view/mission_view.h"
 #include "tests/support/browser.h"
 #include "tests/support/test_support.h"
@@ -57,6 +60,88 @@ TEST(MissionView, AFrameHoldsPositionsHeadingsSlackMissesAndTheEventLog) {
   EXPECT_EQ(f["events"][0]["kind"], "deadline missed");
   EXPECT_EQ(f["events"][1]["n"], 1u);
   EXPECT_EQ(f["lost"], nlohmann::json::array({"agent/2"}));
+}
+
+// One in-process run of the shipped pursuit-A2 for the tests below (kept for the whole binary).
+const std::string& PursuitRecording() {
+  static ScratchDir dir("view-pursuit");
+  static const std::string vrec = [] {
+    const auto run = RunVigil({"run", SourcePath("sim/scenarios/pursuit-A2.json"), "--in-process",
+                               "--quiet", "--mission-time", "20", "--out", dir.File("run")});
+    EXPECT_EQ(run.exit_code, 0) << run.err;
+    return dir.File("run/run.vrec");
+  }();
+  return vrec;
+}
+
+// The frame after each step of the pursuit recording, and the steps whose belief has paths.
+struct PursuitFrames {
+  std::vector<nlohmann::json> frames;  // index = step
+  std::vector<std::uint64_t> with_paths;
+  std::vector<int> beliefs;  // PursuitBelief samples of each step
+};
+PursuitFrames ReplayPursuit() {
+  const auto spec = convert::LoadMissionSpec(SourcePath("sim/scenarios/pursuit-A2.json"));
+  const auto rec = io::ReadRecording(PursuitRecording());
+  view::MissionView v(spec);
+  PursuitFrames out;
+  for (std::size_t i = 0; i < rec.records.size(); ++i) {
+    sim::Envelope e;
+    EXPECT_TRUE(io::FromRecord(rec.records[i], &e));
+    if (e.step >= out.beliefs.size()) out.beliefs.resize(e.step + 1, 0);
+    if (e.topic() == sim::Topic::kPursuitBelief) {
+      ++out.beliefs[e.step];
+      EXPECT_EQ(e.source, "planner");
+    }
+    v.Add(e);
+    if (i + 1 < rec.records.size() && rec.records[i + 1].step() == e.step) continue;
+    out.frames.push_back(v.Frame());
+    const auto& b = out.frames.back()["belief"];
+    if (!b.is_null() && !b["paths"].empty()) out.with_paths.push_back(e.step);
+  }
+  return out;
+}
+
+TEST(MissionView, APursuitRecordingsFramesCarryTheAuthoritysPathBelief) {
+  const auto spec = convert::LoadMissionSpec(SourcePath("sim/scenarios/pursuit-A2.json"));
+  std::set<std::int64_t> ids = {0};
+  for (const auto& st : spec.stationary) ids.insert(st.id);
+  const PursuitFrames r = ReplayPursuit();
+  ASSERT_GT(r.frames.size(), 100u);
+  // One belief per step from the planner (the final Clock's step publishes nothing).
+  ASSERT_EQ(r.beliefs.size(), r.frames.size());
+  for (std::size_t step = 0; step + 1 < r.beliefs.size(); ++step)
+    EXPECT_EQ(r.beliefs[step], 1) << "step " << step;
+  EXPECT_LE(r.beliefs.back(), 1);
+  EXPECT_TRUE(r.frames.back()["belief"].is_object());
+  ASSERT_FALSE(r.with_paths.empty()) << "no decision with a detection in 20 s";
+  for (const std::uint64_t step : r.with_paths) {
+    const auto& b = r.frames[step]["belief"];
+    ASSERT_LE(b["paths"].size(), sim::kBeliefPaths);
+    EXPECT_GE(b["path_count"].get<std::uint64_t>(), b["paths"].size());
+    EXPECT_GE(b["paths_time"].get<double>(), b["origin_time"].get<double>());
+    EXPECT_EQ(b["node_mass"].size(), spec.stationary.size());
+    double sum = 0.0, previous = 2.0;
+    for (const auto& p : b["paths"]) {
+      const double prob = p["probability"].get<double>();
+      EXPECT_LE(prob, previous) << "most probable first at step " << step;
+      previous = prob, sum += prob;
+      ASSERT_FALSE(p["nodes"].empty());
+      EXPECT_EQ(p["nodes"][0], b["origin_node"]);
+      for (const auto& n : p["nodes"]) EXPECT_EQ(ids.count(n.get<std::int64_t>()), 1u) << n;
+    }
+    EXPECT_LE(sum, 1.0 + 1e-9);
+    EXPECT_GT(sum, 0.0);
+  }
+  // A detection the page marks: some frame knows one, at a stationary agent.
+  bool detection = false;
+  for (const auto& f : r.frames) {
+    const auto node = f["belief"].is_null() ? -1 : f["belief"]["detection_node"].get<int>();
+    if (node <= 0) continue;
+    detection = true;
+    EXPECT_EQ(ids.count(node), 1u) << node;
+  }
+  EXPECT_TRUE(detection);
 }
 
 // Starts `vigil view ARGS` in the background; its pid, and its address once it printed it.
@@ -119,6 +204,37 @@ TEST(ViewPage, AReplayShowsEveryAgentAdvancesAndMarksAMissedDeadline) {
   EXPECT_EQ(Count(end, "class=\"slack-row missed\""), 1) << "s1 is not marked missed";
   EXPECT_NE(end.find("deadline missed"), std::string::npos);
   EXPECT_TRUE(PageScreenshot(view.url, ScreenshotPath("replay-visitation.png")));
+}
+
+TEST(ViewPage, APursuitReplayDrawsTheAuthoritysBeliefPaths) {
+  const PursuitFrames r = ReplayPursuit();
+  ASSERT_FALSE(r.with_paths.empty());
+  const std::uint64_t step = r.with_paths.front();
+  const auto& b = r.frames[step]["belief"];
+  ScratchDir dir("view-belief");
+  ViewProcess view(dir, PursuitRecording() + " --port 0");
+  ASSERT_FALSE(view.url.empty()) << ReadTextFile(dir.File("view.log"));
+  for (const char* action : {"pause", "seek"}) {
+    const auto c = RunShell("curl -sf -d '' '" + view.url + "control?action=" + action +
+                            "&value=" + std::to_string(step) + "'");
+    ASSERT_EQ(c.exit_code, 0) << action << " was refused";
+  }
+  const auto dom = PageDom(view.url, 1000);
+  ASSERT_NE(dom.find("id=\"map\""), std::string::npos) << "no page: is chromium installed?";
+  EXPECT_EQ(Shown(dom, "step"), static_cast<double>(step));
+  EXPECT_EQ(Count(dom, "class=\"belief-path\""), static_cast<int>(b["paths"].size()));
+  EXPECT_EQ(Count(dom, "class=\"belief-path-row\""), static_cast<int>(b["paths"].size()));
+  const std::string legend =
+      "id=\"belief-legend\">belief: " + std::to_string(b["path_count"].get<std::uint64_t>()) +
+      " paths";
+  EXPECT_NE(dom.find(legend), std::string::npos) << legend << " not in the page";
+  if (b["detection_node"].get<int>() >= 0) {
+    EXPECT_NE(dom.find("detection at node " + std::to_string(b["detection_node"].get<int>())),
+              std::string::npos);
+    EXPECT_EQ(Count(dom, "class=\"belief-detection\""), 1);
+  }
+  EXPECT_GT(Count(dom, "class=\"belief-mass\""), 0);
+  EXPECT_TRUE(PageScreenshot(view.url, ScreenshotPath("replay-pursuit-belief.png")));
 }
 
 TEST(ViewPage, BadInputIsRefusedNamingIt) {

@@ -122,13 +122,18 @@ function render(f) {
     row.querySelector('.fill').style.width = `${Math.max(0, Math.min(1, ratio)) * 100}%`;
     row.querySelector('.val').textContent = `${s.slack.toFixed(1)} / ${s.deadline}`;
   }
-  const truth = $('truth');
-  if (f.truth && f.truth.length >= 2) {
-    let d = $('intruder');
-    if (!d) d = el('path', { id: 'intruder' }, truth);
-    const s = 2.2 * unit, x = f.truth[0], y = Y(f.truth[1]);
+  // The intruder where it last passed (WorldState.truth holds (node id, time) pairs).
+  let d = $('intruder');
+  const at = f.intruder ? pos[f.intruder.node] : null;
+  if (at) {
+    if (!d) d = el('path', { id: 'intruder' }, $('truth'));
+    const s = 2.2 * unit, x = at[0], y = Y(at[1]);
     d.setAttribute('d', `M ${x} ${y - s} L ${x + s} ${y} L ${x} ${y + s} L ${x - s} ${y} Z`);
+    d.dataset.node = f.intruder.node;
+  } else if (d) {
+    d.remove();
   }
+  renderBelief(f.belief);
   const m = f.metrics;
   const rows = [['missed deadlines', m.missed_deadlines], ['worst slack', m.worst_slack.toFixed(2)],
     ['visits', m.visits], ['participants lost', f.lost.length]];
@@ -155,6 +160,61 @@ function render(f) {
     seek.max = f.player.steps;
     if (document.activeElement !== seek) seek.value = f.player.step;
   }
+}
+
+// The pursuit authority's path belief: its most probable paths as polylines (width and opacity
+// by probability relative to the most probable), the pass mass of each stationary agent as a
+// disc, the latest detection as a dashed ring, and a legend.
+let beliefKey = '';
+function renderBelief(b) {
+  const key = b ? JSON.stringify(b) : '';
+  if (key === beliefKey) return;
+  beliefKey = key;
+  const g = $('belief');
+  while (g.firstChild) g.removeChild(g.firstChild);
+  $('belief-section').hidden = !b;
+  const list = $('belief-paths');
+  list.innerHTML = '';
+  if (!b) return;
+  const name = (n) => (n === 0 ? 'base' : String(n));
+  stationaryMass(b, g);
+  const top = b.paths.length ? b.paths[0].probability : 0;
+  b.paths.forEach((p, i) => {
+    const pts = p.nodes.filter((n) => pos[n]).map((n) => `${pos[n][0]},${Y(pos[n][1])}`);
+    const rel = top > 0 ? p.probability / top : 0;
+    el('polyline', { class: 'belief-path', points: pts.join(' '), 'data-rank': i,
+      'data-probability': p.probability, 'stroke-width': (0.5 + 2.5 * rel) * unit,
+      'stroke-opacity': (0.15 + 0.7 * rel).toFixed(3) }, g);
+    const li = document.createElement('li');
+    li.className = 'belief-path-row';
+    li.textContent = `${p.probability.toFixed(3)}: ${p.nodes.map(name).join(' > ')}`;
+    list.appendChild(li);
+  });
+  const det = b.detection_node >= 0 ? pos[b.detection_node] : null;
+  if (det) {
+    el('circle', { class: 'belief-detection', cx: det[0], cy: Y(det[1]), r: 3.6 * unit,
+      'stroke-width': 0.5 * unit, 'data-node': b.detection_node }, g);
+  }
+  const shown = b.paths.reduce((s, p) => s + p.probability, 0);
+  let text = `belief: ${b.path_count} paths${b.truncated ? ' (truncated)' : ''}, `;
+  text += b.detection_node >= 0
+    ? `detection at node ${name(b.detection_node)}, t=${b.detection_time.toFixed(1)}`
+    : 'no detection';
+  if (b.paths_time >= 0) {
+    text += `; paths from the decision at t=${b.paths_time.toFixed(1)}`;
+    if (b.origin_node >= 0) text += ` (from node ${name(b.origin_node)})`;
+    text += `, top ${b.paths.length} hold ${(100 * shown).toFixed(0)} %`;
+  }
+  $('belief-legend').textContent = text;
+}
+
+function stationaryMass(b, g) {
+  map.stationary.forEach((s, i) => {
+    const mass = b.node_mass[i] || 0;
+    if (mass <= 0) return;
+    el('circle', { class: 'belief-mass', cx: s.x, cy: Y(s.y), r: (2 + 3 * mass) * unit,
+      'fill-opacity': (0.1 + 0.4 * mass).toFixed(3), 'data-id': s.id, 'data-mass': mass }, g);
+  });
 }
 
 async function control(action, value) {
