@@ -113,6 +113,29 @@ TEST(McapExport, McapCoreReadsTheExportOfARunAsTheRecordingAndDumpSayIt) {
   }
 }
 
+TEST(McapExport, APursuitRunsBeliefIsOneMoreChannelThatDecodes) {
+  const std::string missing = NodeMissing();
+  if (!missing.empty()) GTEST_SKIP() << "SKIPPED, no third-party MCAP reader: " << missing;
+  test::ScratchDir dir("mcap-pursuit");
+  const auto run =
+      test::RunVigil({"run", test::SourcePath("sim/scenarios/pursuit-A2.json"), "--in-process",
+                      "--quiet", "--mission-time", "10", "--out", dir.path()});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const std::string vrec = dir.File("run.vrec"), mcap = dir.File("run.mcap");
+  ASSERT_EQ(test::RunVigil({"record", "export", vrec, "--mcap", mcap}).exit_code, 0);
+  const auto check = test::RunShell("node " + test::SourcePath("tests/mcap/check_mcap.mjs") + " " +
+                                    mcap + " /vigil/PursuitBelief");
+  ASSERT_EQ(check.exit_code, 0) << check.err;
+  const auto j = nlohmann::json::parse(check.out);
+  std::uint64_t beliefs = 0;
+  for (const auto& r : io::ReadRecording(vrec).records) beliefs += r.has_pursuit_belief();
+  EXPECT_GT(beliefs, 0u);
+  EXPECT_EQ(j["per_topic"]["/vigil/PursuitBelief"], beliefs);
+  EXPECT_EQ(j["sample"]["schema"], "vigil.pb.PursuitBeliefPb");
+  EXPECT_EQ(j["decoded"], j["messages"]) << "every message decodes with its schema";
+  EXPECT_EQ(j["keys_not_in_schema"].size(), 0u) << j["keys_not_in_schema"].dump();
+}
+
 TEST(McapExport, NotARecordingIsAnErrorNamingTheFileAndLeavesNoFile) {
   test::ScratchDir dir("mcapbad");
   test::WriteTextFile(dir.File("x.vrec"), "not a recording");
