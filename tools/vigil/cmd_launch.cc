@@ -515,7 +515,7 @@ int Launch(const std::vector<std::string>& args) {
     waitpid(own_server.pid, nullptr, 0);
   }
   const double wall = std::chrono::duration<double>(Clock::now() - start).count();
-  const auto shm_left = shm::RemoveLeftovers(shm_before, 0.0);
+  const auto shm_left = shm::RemoveLeftovers(shm_before, 0.0, left);
 
   // The exit code tells the truth: the world's verdict on the run, or the process that failed.
   int code = 0;

@@ -5,6 +5,8 @@
 #include <fstream>
 #include <system_error>
 
+#include <unistd.h>
+
 namespace vigil::shm {
 
 namespace {
@@ -18,13 +20,15 @@ bool IsFastDds(const std::string& name) {
   return false;
 }
 
-// Every /dev/shm path some live process maps or holds open.
-std::set<std::string> InUse() {
+// Every /dev/shm path some live process (but this one when `ignore_self`) maps or holds open.
+std::set<std::string> InUse(bool ignore_self) {
+  const std::string self = std::to_string(getpid());
   std::set<std::string> used;
   std::error_code ec;
   for (const auto& proc : fs::directory_iterator("/proc", ec)) {
     const std::string pid = proc.path().filename().string();
     if (pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos) continue;
+    if (ignore_self && pid == self) continue;
     std::ifstream maps(proc.path() / "maps");
     for (std::string line; std::getline(maps, line);) {
       const auto at = line.find("/dev/shm/");
@@ -52,8 +56,9 @@ std::set<std::string> Snapshot() {
   return names;
 }
 
-std::vector<std::string> RemoveLeftovers(const std::set<std::string>& before, double min_age) {
-  const auto used = InUse();
+std::vector<std::string> RemoveLeftovers(const std::set<std::string>& before, double min_age,
+                                         bool ignore_self) {
+  const auto used = InUse(ignore_self);
   std::vector<std::string> held;
   const auto now = fs::file_time_type::clock::now();
   for (const auto& n : Snapshot()) {

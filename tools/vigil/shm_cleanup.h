@@ -18,7 +18,10 @@ std::set<std::string> Snapshot();
 /// Removes the entries not in `before`, older than `min_age` seconds, that no process holds;
 /// returns those it kept. With an empty `before`, every Fast DDS entry that is old and unheld (what
 /// dead sets left). The age spares a set starting beside this one: its newest files may not be
-/// mapped yet.
-std::vector<std::string> RemoveLeftovers(const std::set<std::string>& before, double min_age);
+/// mapped yet. `ignore_self`: what this process still maps counts as unheld (the launcher, once its
+/// participant has left the domain: Fast DDS 2.9.1 keeps a segment of it mapped until the process
+/// exits, and nobody would remove it after that).
+std::vector<std::string> RemoveLeftovers(const std::set<std::string>& before, double min_age,
+                                         bool ignore_self = false);
 
 }  // namespace vigil::shm
