@@ -162,7 +162,6 @@ int Launch(const std::vector<std::string>& args) {
           "stationary agents (runtime.sensors_per_process) or run it --insecure");
     if (!security.enabled && participants > kOwnDiscoveryServerAbove) {
       own_server = OwnDiscoveryServer(11811 + domain, out_dir + "/logs/discovery_server.log");
-      Spawn(own_server);
       discovery_server = "127.0.0.1:" + std::to_string(11811 + domain);
       setenv("ROS_DISCOVERY_SERVER", discovery_server.c_str(), 1);
     }
@@ -249,6 +248,9 @@ int Launch(const std::vector<std::string>& args) {
     throw cli::UsageError(std::string("cannot join DDS domain ") + std::to_string(domain) + ": " +
                           e.what());
   }
+  // Started once nothing can fail before the set's processes are reaped (its clients find it
+  // whenever it comes up).
+  if (!own_server.argv.empty()) Spawn(own_server);
   const auto start = std::chrono::steady_clock::now();
   nlohmann::json procs = nlohmann::json::array();
   for (auto& c : children) {
