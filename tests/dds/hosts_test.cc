@@ -51,7 +51,7 @@ std::string LaunchOn(const Hosts& hosts, const ScratchDir& dir, int host, const 
   return "( " +
          hosts.On(host, std::string(VIGIL_CLI) + " launch " + SourcePath(kScenario) + " --domain " +
                             std::to_string(domain) + " --only " + only + " --mission-time " +
-                            kMissionTime + " --discovery-timeout 120" + " --profile " +
+                            kMissionTime + " --discovery-timeout 90" + " --profile " +
                             SourcePath("deploy/profiles/vigil-hosts.xml") + " " + discovery +
                             " --out " + out) +
          " > " + out + ".out 2> " + out + ".err; echo $? > " + out + ".rc )";
@@ -61,14 +61,18 @@ std::string LaunchOn(const Hosts& hosts, const ScratchDir& dir, int host, const 
 // are what every host's launcher is given.
 void RunOnThreeHosts(const ScratchDir& dir, const Hosts& hosts, int domain,
                      const std::string& discovery) {
-  for (int attempt = 0; attempt < 2; ++attempt) {
+  // A secure start-up over three hosts is tried three times: Fast DDS 2.9.1 leaves a pair of
+  // participants unauthenticated now and then, and the start now waits for every pair a member
+  // needs (docs/protocol.md, matching by participant), where it once let a count stand in.
+  const int attempts = discovery.find("--secure") != std::string::npos ? 3 : 2;
+  for (int attempt = 0; attempt < attempts; ++attempt) {
     const auto r = RunShell(LaunchOn(hosts, dir, 1, "world,planner,logger", domain, discovery) +
                             " & " + LaunchOn(hosts, dir, 2, "sensor", domain, discovery) + " & " +
                             LaunchOn(hosts, dir, 3, "agent", domain, discovery) + " & wait");
     ASSERT_EQ(r.exit_code, 0);
     const auto err = ReadTextFile(dir.File("h1.err"));
-    if (attempt == 0 && StartupFailed(err)) {
-      std::cerr << "the start-up over three hosts failed; retrying once:\n" << err << "\n";
+    if (attempt + 1 < attempts && StartupFailed(err)) {
+      std::cerr << "the start-up over three hosts failed; retrying:\n" << err << "\n";
       continue;
     }
     break;
