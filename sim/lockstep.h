@@ -10,8 +10,9 @@
 /// StepDone{k} for runtime.step_timeout, or a scheduled crash at k). Then its samples stamped k are
 /// dropped by every reader, and it is a member no more: Clock{k+1}.dropped names it, and
 /// Clock{k+1}.expected counts only the kept members' samples. A member whose StepDone{k} is in
-/// when the step closes keeps its samples of k (a member waits until its samples of a step are
-/// acknowledged by their readers before it sends that StepDone, so they reached everyone).
+/// when the step closes keeps its samples of k (a member writes its StepDone last, and writers
+/// publish synchronously: each sample was handed to every matched reader before the StepDone was
+/// written).
 /// A scheduled crash at k drops the member's samples of k even when its StepDone{k} came in: the
 /// schedule, not the timing of the kill, decides, so DDS and in-process runs agree.
 ///

@@ -106,11 +106,19 @@ echo
 
 SCENARIO=sim/scenarios/visitation-team.json
 T=$([ "$QUICK" = 1 ] && echo 20 || echo 100)
+# One domain per set: a set that has just left can still be seen on its domain for a moment, and
+# the next set's world would then refuse the domain as in use.
+launch() {  # name domain options...
+  local name=$1 domain=$2; shift 2
+  if ! "$VIGIL" launch "$SCENARIO" --domain "$domain" $SECURITY "${EXTRA[@]}" --out "$OUT/$name" "$@" >"$OUT/$name.log" 2>&1; then
+    echo "bench_runtime.sh: vigil launch ($name) failed; its output:" >&2; tail -5 "$OUT/$name.log" >&2; exit 1
+  fi
+}
 for v in central decentralized; do
   "$VIGIL" run "$SCENARIO" --in-process --quiet --variant $v --mission-time "$T" --out "$OUT/run-$v" --json "$OUT/run-$v.json" >/dev/null
-  "$VIGIL" launch "$SCENARIO" --variant $v --mission-time "$T" --domain "$DOMAIN" $SECURITY "${EXTRA[@]}" --out "$OUT/launch-$v" --json "$OUT/launch-$v.json" >/dev/null 2>&1
+  launch "launch-$v" $((DOMAIN + $([ $v = central ] && echo 1 || echo 2))) --variant $v --mission-time "$T" --json "$OUT/launch-$v.json"
 done
-"$VIGIL" launch "$SCENARIO" --variant central --mission-time "$T" --rate 200 --domain "$DOMAIN" $SECURITY "${EXTRA[@]}" --out "$OUT/free" >/dev/null 2>&1
+launch free $((DOMAIN + 3)) --variant central --mission-time "$T" --rate 200
 "$VIGIL" report "$OUT/free/run.vrec" --out "$OUT/free-report" --json "$OUT/free.json" >/dev/null
 printf "%-14s %12s %12s %8s %10s\n" variant "in-process" "DDS" ratio "equal rec"
 for v in central decentralized; do

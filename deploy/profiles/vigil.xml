@@ -73,12 +73,15 @@
           <depth>200</depth>
         </historyQos>
       </topic>
-      <!-- A member sends its StepDone once its samples of the step are acknowledged: a short
-           heartbeat period (the writer asks for acknowledgements) bounds that wait. -->
+      <!-- Publication stays synchronous (the default): write() hands the sample to every matched
+           reader's transport before it returns, which the lock-step's loss rule relies on. The
+           heartbeat period bounds how long a sample the transport dropped waits for its repair;
+           20 ms, not the 3 s default (a lock-step step waits for it), nor 1 ms (every writer
+           with an unacknowledged sample then wakes 1000 times a second). -->
       <times>
         <heartbeatPeriod>
           <sec>0</sec>
-          <nanosec>1000000</nanosec>
+          <nanosec>20000000</nanosec>
         </heartbeatPeriod>
       </times>
     </data_writer>

@@ -631,11 +631,6 @@ int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const Proce
   std::uint64_t next = 0;
   bool started = false;
   const double clock_timeout = 3 * spec.runtime.step_timeout + 10;
-  // A reader the world announced lost never acknowledges, and stays matched until its lease
-  // expires: for that long after a loss note, an acknowledgement wait is cut short.
-  const double lease = o.lease > 0 ? o.lease : 2.0;
-  std::size_t notes_seen = 0;
-  SteadyClock::time_point last_loss{};
   for (;;) {
     sim::Clock clock;
     std::string world_gone;
@@ -725,32 +720,18 @@ int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const Proce
       if (next > 0)  // a joiner discards what came before its first step
         inbox = TakeUpTo(rx, next - 1, host, clock.free_running ? nullptr : &clock, accept);
       if (!consume) inbox.clear();
-      if (rx.notes.size() > notes_seen) last_loss = SteadyClock::now();
-      notes_seen = rx.notes.size();
     });
     sim::StepContext ctx{next, clock.time, spec.runtime.step, clock.final, clock.end_reason};
     ctx.dropped = clock.dropped;
     ctx.joined = clock.joined;
     ctx.resume = clock.resume;
     auto out = host.Step(ctx, inbox);
-    // The StepDone goes last, once every reader has our samples of the step: a member that dies
-    // after its StepDone reached the world leaves nothing half-delivered (sim/lockstep.h).
+    // The StepDone goes last. Writers publish synchronously: write() has handed a sample to every
+    // matched reader's transport before it returns, so a member whose StepDone reached the world
+    // has delivered its samples of the step (docs/runtime.md, "The loss rule").
     sim::Envelope done = out.back();
     out.pop_back();
     PublishAll(*tr, host, out);
-    if (!out.empty()) {
-      // Bounded well below the step timeout: a reader that never acknowledges (lost, or stuck)
-      // must not make this member miss its StepDone and be dropped in its place.
-      const auto since = SteadyClock::now();
-      tr->WaitAcked(std::min(2.0, 0.25 * spec.runtime.step_timeout), [&](Received& rx) {
-        if (rx.notes.size() > notes_seen) last_loss = SteadyClock::now();
-        notes_seen = rx.notes.size();
-        return last_loss != SteadyClock::time_point{} && SecondsSince(last_loss) < lease + 2 &&
-               SecondsSince(since) > 0.02;
-      });
-      if (const double waited = SecondsSince(since); waited > 0.01)
-        spdlog::debug("step {}: acknowledgements took {:.1f} ms", next, waited * 1e3);
-    }
     PublishAll(*tr, host, {done});
     if (clock.final) {
       // The launcher of a host without the world reads the verdict here when its own Clock

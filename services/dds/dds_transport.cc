@@ -64,7 +64,6 @@ struct DdsTransport::Impl {
   fdds::DataReader* config_reader = nullptr;
 
   std::string own_origin;
-  std::array<bool, sim::kTopicCount> written{};  ///< wrote since the last WaitAcked
   fdds::Topic* control_topic = nullptr;
   fdds::DataWriter* control_writer = nullptr;
   fdds::DataReader* control_reader = nullptr;
@@ -551,7 +550,6 @@ void DdsTransport::Publish(const sim::Envelope& e) {
   if (it == impl_->writers.end())
     throw std::logic_error(std::string("no writer for ") + sim::TopicName(e.topic()));
   std::visit(WriteVisitor{it->second, e}, e.payload);
-  impl_->written[static_cast<int>(e.topic())] = true;
 }
 
 void DdsTransport::Loopback(const sim::Envelope& e) {
@@ -561,30 +559,6 @@ void DdsTransport::Loopback(const sim::Envelope& e) {
     impl_->rx.by_step[e.step].back().origin = impl_->own_origin;
   }
   impl_->cv.notify_all();
-}
-
-bool DdsTransport::WaitAcked(double seconds, const std::function<bool(Received&)>& cut) {
-  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  bool all = true;
-  for (auto& [t, w] : impl_->writers) {
-    if (t == static_cast<int>(sim::Topic::kStepDone) || !impl_->written[t]) continue;
-    impl_->written[t] = false;
-    for (;;) {  // short slices, so that a lost reader (never acknowledging) cuts the wait
-      if (w->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(0, 20000000)) ==
-          RC::RETCODE_OK)
-        break;
-      bool stop = std::chrono::steady_clock::now() >= until;
-      if (!stop) {
-        std::lock_guard<std::mutex> lock(impl_->mu);
-        stop = cut(impl_->rx);
-      }
-      if (stop) {
-        all = false;
-        break;
-      }
-    }
-  }
-  return all;
 }
 
 std::set<std::string> Received::MatchedNames(sim::Topic t, bool readers) const {

@@ -107,10 +107,6 @@ class DdsTransport {
   int MatchedWriters(sim::Topic t) const;
   /// Waits for every writer's samples to be acknowledged (before leaving), at most `seconds`.
   void Flush(double seconds);
-  /// Waits until the lock-step data writers (all but StepDone) had their samples acknowledged by
-  /// every matched reader: at most `seconds`, and no longer once `cut(received)` holds (a reader
-  /// was lost: its acknowledgement never comes). True when all were acknowledged.
-  bool WaitAcked(double seconds, const std::function<bool(Received&)>& cut);
 
   /// Blocks until `ready(received)` is true (returns true), `seconds` pass or `*stop` is set
   /// (returns false). `ready` runs under the lock and may modify the store (take samples).
