@@ -13,7 +13,10 @@ namespace vigil::sim {
 class SensorComponent : public Component {
  public:
   SensorComponent(const MissionSpec& spec, const Mission& mission, std::uint32_t stationary_id);
+  /// SensorQuery, and WorldState only where the mission gives the sensor a model that observes
+  /// the world (pursuit): a visitation sensor's process then receives one sample fewer per step.
   std::vector<Topic> Subscriptions() const override {
+    if (!model_) return {Topic::kSensorQuery};
     return {Topic::kSensorQuery, Topic::kWorldState};
   }
   std::vector<Topic> Publications() const override { return {Topic::kSensorReport}; }
