@@ -117,6 +117,36 @@ std::string ShortOf(Received& rx, std::uint64_t step, const sim::ProcessHost& ho
   return short_of;
 }
 
+// How long a reader waits for samples still missing once a loss was announced on vigil/Control.
+// A live writer repairs a dropped sample within a heartbeat period or two (20 ms); a writer that
+// died after its StepDone cannot, and its readers would otherwise wait runtime.step_timeout, miss
+// their own StepDones and be dropped in turn.
+constexpr double kShortAfterLoss = 1.0;
+
+// Waits until the samples of `step` that `clock` (the Clock of step + 1) announces are in. A
+// loss announced since the store held `notes_before` notes cuts the wait after kShortAfterLoss:
+// the reader goes on without the dead writer's undelivered samples (docs/runtime.md, "The loss
+// rule"). Returns what was still missing ("" when complete); `timed_out` says the wait ran out.
+std::string WaitForStep(DdsTransport& tr, std::uint64_t step, const sim::ProcessHost& host,
+                        const sim::Clock& clock, const Accept& accept, double timeout,
+                        std::size_t notes_before, bool* timed_out) {
+  const auto start = SteadyClock::now();
+  std::string short_of;
+  bool cut = false;
+  const bool complete = tr.Wait(
+      [&](Received& rx) {
+        short_of = ShortOf(rx, step, host, clock, accept);
+        cut = !short_of.empty() && rx.notes.size() > notes_before &&
+              SecondsSince(start) >= kShortAfterLoss;
+        return short_of.empty() || cut;
+      },
+      timeout, &g_stop);
+  *timed_out = !complete;
+  if (cut)
+    spdlog::warn("step {}: going on without samples of a lost participant:{}", step, short_of);
+  return short_of;
+}
+
 // Takes the kept samples of every step up to `step` out of the store, in consumption order, and
 // marks older samples stale.
 std::vector<sim::Envelope> TakeUpTo(Received& rx, std::uint64_t step, const sim::ProcessHost& host,
@@ -376,18 +406,21 @@ int RunWorld(const ProcessOptions& o, std::unique_ptr<DdsTransport>* holder) {
   if (g_stop) return Fail("interrupted before the run started", 130);
   if (!ready) {
     std::vector<std::string> missing;
-    std::string unmatched;
+    std::string unmatched, incompatible;
     tr->With([&](Received& rx) {
       for (const auto& m : sched.Active())
         if (!rx.ready.count(m)) missing.push_back(m);
       unmatched = UnmatchedEndpoints(*tr, rx, self, plan, present, spec, o.external);
+      incompatible = tr->Incompatible(rx);
     });
-    return Fail("not every participant joined within " + PrintNumber(o.discovery_timeout) +
-                    " s; missing: " +
-                    (missing.empty() ? "(none; unmatched:" + unmatched + ")" : Joined(missing)) +
-                    ". Start them on domain " + std::to_string(o.domain) +
-                    " with the same profile (or use vigil launch)",
-                1);
+    return Fail(
+        "not every participant joined within " + PrintNumber(o.discovery_timeout) +
+            " s; missing: " +
+            (missing.empty() ? "(none; unmatched:" + unmatched + ")" : Joined(missing)) +
+            (incompatible.empty() ? "" : "; not as the protocol requires: " + incompatible) +
+            ". Start them on domain " + std::to_string(o.domain) +
+            " with the same profile (or use vigil launch)",
+        1);
   }
   tr->With([&](Received& rx) { members.BindAll(rx); });
 
@@ -398,6 +431,7 @@ int RunWorld(const ProcessOptions& o, std::unique_ptr<DdsTransport>* holder) {
   const auto start = SteadyClock::now();
   bool opened = false;
   std::uint64_t k = 0;
+  std::size_t notes_at_take = 0;  // vigil/Control notes in the store when the last inbox was taken
   for (;;) {
     // Scheduled joins: hold the boundary until each is back (vigil launch starts it).
     for (const auto& n : sched.JoinsDue()) {
@@ -433,11 +467,14 @@ int RunWorld(const ProcessOptions& o, std::unique_ptr<DdsTransport>* holder) {
     const Accept accept = [&](const sim::Envelope& e) { return members.Accepts(e); };
     std::vector<sim::Envelope> inbox;
     if (k > 0) {
-      if (!free_running)
-        tr->Wait([&](Received& rx) { return ShortOf(rx, k - 1, host, clock, accept).empty(); },
-                 spec.runtime.step_timeout, &g_stop);
+      if (!free_running) {
+        bool timed_out = false;
+        WaitForStep(*tr, k - 1, host, clock, accept, spec.runtime.step_timeout, notes_at_take,
+                    &timed_out);
+      }
       tr->With([&](Received& rx) {
         inbox = TakeUpTo(rx, k - 1, host, free_running ? nullptr : &clock, accept);
+        notes_at_take = rx.notes.size();
       });
     }
     sched.ObserveInbox(inbox);
@@ -606,14 +643,17 @@ int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const Proce
           o.join || o.resume ? 2.0 : o.discovery_timeout, &g_stop)) {
     if (g_stop) return 130;
     // A joiner finds only the members still in the run: it goes on once its world matched.
-    std::string unmatched;
+    std::string unmatched, incompatible;
     tr->With([&](Received& rx) {
       unmatched = UnmatchedEndpoints(*tr, rx, self, plan, present, spec, o.external);
+      incompatible = tr->Incompatible(rx);
     });
     if (!(o.join || o.resume))
       return Fail("endpoints did not match within " + PrintNumber(o.discovery_timeout) +
                       " s:" + unmatched +
-                      " (are all processes of the run started, on the same domain and profile?)",
+                      (incompatible.empty() ? " (are all processes of the run started, on the "
+                                              "same domain and profile?)"
+                                            : " Not as the protocol requires: " + incompatible),
                   1);
   }
   sim::Envelope ready;
@@ -629,6 +669,7 @@ int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const Proce
   // The first step we take part in: Clock{0} for a member of the start, the Clock that names us
   // in `joined` for a joiner, and for a resumed logger the first step not on disk.
   std::uint64_t next = 0;
+  std::size_t notes_at_take = 0;  // vigil/Control notes in the store when the last inbox was taken
   bool started = false;
   const double clock_timeout = 3 * spec.runtime.step_timeout + 10;
   for (;;) {
@@ -702,16 +743,13 @@ int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const Proce
     std::vector<sim::Envelope> inbox;
     const bool consume = next > 0 && !first;  // a joiner or a resumed logger consumes nothing first
     if (consume) {
-      std::string short_of;
-      const bool complete =
-          clock.free_running || tr->Wait(
-                                    [&](Received& rx) {
-                                      short_of = ShortOf(rx, next - 1, host, clock, accept);
-                                      return short_of.empty();
-                                    },
-                                    spec.runtime.step_timeout, &g_stop);
+      bool timed_out = false;
+      const std::string short_of =
+          clock.free_running ? ""
+                             : WaitForStep(*tr, next - 1, host, clock, accept,
+                                           spec.runtime.step_timeout, notes_at_take, &timed_out);
       if (g_stop) return 130;
-      if (!complete)
+      if (timed_out)
         return Fail("samples of step " + std::to_string(next - 1) + " missing after " +
                         PrintNumber(spec.runtime.step_timeout) + " s:" + short_of,
                     1);
@@ -720,6 +758,7 @@ int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const Proce
       if (next > 0)  // a joiner discards what came before its first step
         inbox = TakeUpTo(rx, next - 1, host, clock.free_running ? nullptr : &clock, accept);
       if (!consume) inbox.clear();
+      notes_at_take = rx.notes.size();
     });
     sim::StepContext ctx{next, clock.time, spec.runtime.step, clock.final, clock.end_reason};
     ctx.dropped = clock.dropped;

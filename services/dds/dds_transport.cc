@@ -74,6 +74,10 @@ struct DdsTransport::Impl {
   /// participant's permissions allow one partition, its own name: so a sample's source stamp is
   /// checked against the certificate behind it (docs/security.md).
   std::map<std::string, std::string> writer_partition;
+  /// Which lock-step topics we read and write, and the durability our reader asks for: read by
+  /// the discovery listener (which must not call into Fast DDS) to check remote endpoints.
+  std::array<std::atomic<bool>, sim::kTopicCount> reads{}, writes{};
+  std::array<std::atomic<int>, sim::kTopicCount> reader_durability{};
   bool secure = false;                           ///< joined with DDS Security
   std::set<std::string> unauthenticated_worlds;  ///< discovered "world"s not yet authenticated
 
@@ -252,6 +256,83 @@ class ControlListener : public fdds::DataReaderListener {
   DdsTransport::Impl* impl_;
 };
 
+fdds::TypeSupport TypeOf(sim::Topic t);
+
+// The registered type name of each lock-step topic ("vigil_idl::Clock", ...).
+const std::string& TypeNameOf(int t) {
+  static const auto names = [] {
+    std::array<std::string, sim::kTopicCount> n;
+    for (int i = 0; i < sim::kTopicCount; ++i)
+      n[i] = TypeOf(static_cast<sim::Topic>(i)).get_type_name();
+    return n;
+  }();
+  return names[t];
+}
+
+// The lock-step topic named `path` ("vigil/Clock"), or -1.
+int TopicIndexOf(const std::string& path) {
+  for (int i = 0; i < sim::kTopicCount; ++i)
+    if (TopicPath(static_cast<sim::Topic>(i)) == path) return i;
+  return -1;
+}
+
+const char* DurabilityText(fdds::DurabilityQosPolicyKind k) {
+  switch (k) {
+    case fdds::VOLATILE_DURABILITY_QOS:
+      return "volatile";
+    case fdds::TRANSIENT_LOCAL_DURABILITY_QOS:
+      return "transient-local";
+    case fdds::TRANSIENT_DURABILITY_QOS:
+      return "transient";
+    default:
+      return "persistent";
+  }
+}
+
+std::vector<std::int16_t> Ids(const std::vector<fdds::DataRepresentationId_t>& r) {
+  std::vector<std::int16_t> ids;
+  for (const auto id : r) ids.push_back(static_cast<std::int16_t>(id));
+  return ids;
+}
+
+bool HasXcdr1(const std::vector<fdds::DataRepresentationId_t>& r) {
+  return r.empty() || std::find(r.begin(), r.end(), fdds::XCDR_DATA_REPRESENTATION) != r.end();
+}
+
+// What a remote endpoint on lock-step topic `t` does differently from the protocol, "" if
+// nothing checked here: the type name; for a writer, reliability, durability (at least what our
+// reader asks), data representation and its one partition; for a reader, durability (at most
+// transient-local) and data representation. `reader_durability` is what our reader of `t` asks.
+std::string Mismatch(int t, bool remote_writer, const std::string& type,
+                     fdds::ReliabilityQosPolicyKind reliability,
+                     fdds::DurabilityQosPolicyKind durability,
+                     const std::vector<fdds::DataRepresentationId_t>& representation,
+                     std::size_t partitions, int reader_durability) {
+  std::vector<std::string> what;
+  if (type != TypeNameOf(t)) what.push_back("type '" + type + "', not '" + TypeNameOf(t) + "'");
+  if (remote_writer) {
+    if (reliability == fdds::BEST_EFFORT_RELIABILITY_QOS)
+      what.push_back("best-effort (the set's readers are reliable)");
+    if (durability < reader_durability)
+      what.push_back(std::string(DurabilityText(durability)) + " (a reader here asks " +
+                     DurabilityText(static_cast<fdds::DurabilityQosPolicyKind>(reader_durability)) +
+                     ")");
+    if (!representation.empty() && representation.front() != fdds::XCDR_DATA_REPRESENTATION)
+      what.push_back("writes XCDR2 (the set uses XCDR1, plain CDR)");
+    if (partitions != 1)
+      what.push_back("in " + std::to_string(partitions) +
+                     " partitions (a writer publishes in one, its participant's name)");
+  } else {
+    if (durability > fdds::TRANSIENT_LOCAL_DURABILITY_QOS)
+      what.push_back(std::string("asks ") + DurabilityText(durability) +
+                     " (the set's writers offer transient-local)");
+    if (!HasXcdr1(representation)) what.push_back("reads XCDR2 only (the set writes XCDR1)");
+  }
+  std::string text;
+  for (const auto& w : what) text += (text.empty() ? "" : ", ") + w;
+  return text;
+}
+
 // Participants that leave (a clean exit) or whose lease expires (killed, or paused for longer than
 // the lease): the world drops the member it admitted with that identity, members lose their world.
 class ParticipantListener : public fdds::DomainParticipantListener {
@@ -315,10 +396,22 @@ class ParticipantListener : public fdds::DomainParticipantListener {
     {
       std::lock_guard<std::mutex> lock(impl_->mu);
       const std::string key = GuidText(info.info.guid());
+      impl_->rx.remote_endpoints.erase(key);
       if (info.status == S::REMOVED_WRITER) {
         impl_->writer_partition.erase(key);
-      } else {  // one partition, the writer's participant name; anything else fails the source
-                // check and names nobody
+      } else {
+        if (const int t = TopicIndexOf(info.info.topicName().to_string()); t >= 0) {
+          const auto& q = info.info.m_qos;
+          impl_->rx.remote_endpoints[key] = {PrefixText(info.info.guid().guidPrefix),
+                                             t,
+                                             true,
+                                             info.info.typeName().to_string(),
+                                             q.m_reliability.kind,
+                                             q.m_durability.kind,
+                                             Ids(q.representation.m_value),
+                                             names.size()};
+        }  // one partition, the writer's participant name; anything else fails the source
+           // check and names nobody
         impl_->writer_partition[key] =
             names.size() == 1 ? names.front() : "(" + std::to_string(names.size()) + " partitions)";
         if (names.size() == 1)
@@ -326,6 +419,25 @@ class ParticipantListener : public fdds::DomainParticipantListener {
       }
     }
     impl_->cv.notify_all();
+  }
+  void on_subscriber_discovery(fdds::DomainParticipant*,
+                               eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override {
+    using S = eprosima::fastrtps::rtps::ReaderDiscoveryInfo;
+    const int t = TopicIndexOf(info.info.topicName().to_string());
+    if (t < 0) return;
+    std::lock_guard<std::mutex> lock(impl_->mu);
+    const std::string key = GuidText(info.info.guid());
+    impl_->rx.remote_endpoints.erase(key);
+    if (info.status == S::REMOVED_READER) return;
+    const auto& q = info.info.m_qos;
+    impl_->rx.remote_endpoints[key] = {PrefixText(info.info.guid().guidPrefix),
+                                       t,
+                                       false,
+                                       info.info.typeName().to_string(),
+                                       q.m_reliability.kind,
+                                       q.m_durability.kind,
+                                       Ids(q.representation.m_value),
+                                       q.m_partition.size()};
   }
 
  private:
@@ -414,10 +526,18 @@ DdsTransport::DdsTransport(int domain, const std::string& name, const std::strin
                                 "' has no participant profile 'vigil_participant'");
   qos.name(name);
   if (lease_seconds > 0) {
-    // A paused process must outlive its pause: the lease follows runtime.step_timeout.
-    const auto ns = static_cast<std::int64_t>(lease_seconds * 1e9);
-    qos.wire_protocol().builtin.discovery_config.leaseDuration = eprosima::fastrtps::Duration_t(
-        static_cast<std::int32_t>(ns / 1000000000), static_cast<std::uint32_t>(ns % 1000000000));
+    // A paused process must outlive its pause: the lease follows runtime.step_timeout. The
+    // announcement follows the lease (a quarter of it, as the profile's 0.5 s of 2 s): every
+    // announcement goes to every port of the initial-peer range and to every participant, so at
+    // 27 processes the profile's 0.5 s cost a quarter of the set's CPU per step.
+    const auto duration = [](double seconds) {
+      const auto ns = static_cast<std::int64_t>(seconds * 1e9);
+      return eprosima::fastrtps::Duration_t(static_cast<std::int32_t>(ns / 1000000000),
+                                            static_cast<std::uint32_t>(ns % 1000000000));
+    };
+    auto& discovery = qos.wire_protocol().builtin.discovery_config;
+    discovery.leaseDuration = duration(lease_seconds);
+    discovery.leaseDuration_announcementperiod = duration(lease_seconds / 4);
   }
   if (participant_id >= 0) qos.wire_protocol().participant_id = participant_id;
   for (const auto& peer : initial_peers) {
@@ -531,6 +651,7 @@ void DdsTransport::CreateEndpoints(const std::vector<sim::Topic>& pubs,
     impl_->writers[i] = impl_->publisher->create_datawriter_with_profile(
         impl_->topics[i], "vigil_writer", l.get(), fdds::StatusMask::publication_matched());
     if (impl_->writers[i] == nullptr) throw std::runtime_error("profile lacks 'vigil_writer'");
+    impl_->writes[i] = true;
     impl_->writer_listeners.push_back(std::move(l));
   }
   for (auto t : subs) {
@@ -541,6 +662,8 @@ void DdsTransport::CreateEndpoints(const std::vector<sim::Topic>& pubs,
         impl_->topics[i], impl_->reader_profile, l.get());
     if (impl_->readers[i] == nullptr)
       throw std::runtime_error("profile lacks '" + impl_->reader_profile + "'");
+    impl_->reader_durability[i] = impl_->readers[i]->get_qos().durability().kind;
+    impl_->reads[i] = true;
     impl_->listeners.push_back(std::move(l));
   }
 }
@@ -559,6 +682,26 @@ void DdsTransport::Loopback(const sim::Envelope& e) {
     impl_->rx.by_step[e.step].back().origin = impl_->own_origin;
   }
   impl_->cv.notify_all();
+}
+
+std::string DdsTransport::Incompatible(const Received& rx) const {
+  std::string text;
+  for (const auto& [guid, e] : rx.remote_endpoints) {
+    if (!(e.writer ? impl_->reads[e.topic] : impl_->writes[e.topic]).load()) continue;
+    std::vector<fdds::DataRepresentationId_t> representation;
+    for (const auto id : e.representation)
+      representation.push_back(static_cast<fdds::DataRepresentationId_t>(id));
+    const std::string what = Mismatch(
+        e.topic, e.writer, e.type, static_cast<fdds::ReliabilityQosPolicyKind>(e.reliability),
+        static_cast<fdds::DurabilityQosPolicyKind>(e.durability), representation, e.partitions,
+        impl_->reader_durability[e.topic]);
+    if (what.empty()) continue;
+    const auto n = rx.name_of.find(e.origin);
+    text += (text.empty() ? "" : "; ") + (n != rx.name_of.end() ? n->second : e.origin) + "'s " +
+            (e.writer ? "writer of " : "reader of ") + TopicPath(static_cast<sim::Topic>(e.topic)) +
+            ": " + what;
+  }
+  return text;
 }
 
 std::set<std::string> Received::MatchedNames(sim::Topic t, bool readers) const {

@@ -58,6 +58,20 @@ struct Received {
   /// or a viewer's reader from standing in for a member's (one Clock reader per host's launcher
   /// once let a world start before a sensor's reader matched, over a Discovery Server).
   std::set<std::string> MatchedNames(sim::Topic t, bool readers) const;
+  /// A remote endpoint on a lock-step topic as discovery described it (the type name, QoS, data
+  /// representation and partitions a foreign participant can get wrong).
+  struct RemoteEndpoint {
+    std::string origin;  ///< GUID prefix of its participant
+    int topic = 0;
+    bool writer = false;
+    std::string type;
+    int reliability = 0, durability = 0;  ///< Fast DDS policy kinds
+    std::vector<std::int16_t> representation;
+    std::size_t partitions = 0;
+  };
+  /// Every remote endpoint on a lock-step topic, by endpoint GUID (kept for the whole run: it is
+  /// judged when a start-up fails, against the endpoints this participant has by then).
+  std::map<std::string, RemoteEndpoint> remote_endpoints;
 };
 
 class DdsTransport {
@@ -103,6 +117,11 @@ class DdsTransport {
   /// Stores an own sample as if received (own samples are not delivered back by DDS).
   void Loopback(const sim::Envelope& e);
   /// Matched remote endpoints of our writer / reader of `t` (-1 when we have none).
+  /// The remote endpoints of `rx` on topics this participant reads (writers) or writes (readers)
+  /// whose type name, QoS, data representation or partition differ from the protocol's, as text:
+  /// "NAME's writer of vigil/T: what differs", "; "-separated, "" when none. A start-up failure
+  /// says this (docs/protocol.md, "Other DDS implementations") instead of only who is missing.
+  std::string Incompatible(const Received& rx) const;
   int MatchedReaders(sim::Topic t) const;
   int MatchedWriters(sim::Topic t) const;
   /// Waits for every writer's samples to be acknowledged (before leaving), at most `seconds`.

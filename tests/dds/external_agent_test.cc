@@ -8,10 +8,22 @@
 #include <set>
 #include <thread>
 
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/publisher/qos/PublisherQos.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
 #include "services/io/recording.h"
 #include "tests/dds/set_support.h"
 #include "tests/support/test_support.h"
 #include "tools/common/run_summary.h"
+#include "vigilPubSubTypes.h"
 
 namespace vigil {
 namespace {
@@ -92,6 +104,74 @@ TEST(ExternalAgentAlone, GivesUpAfterItsTimeoutNamingWhatIsMissing) {
   EXPECT_EQ(agent.exit_code, 1) << agent.err;
   EXPECT_NE(agent.err.find("agent/2: no MissionConfig on domain 148 within 1 s"), std::string::npos)
       << agent.err;
+}
+
+// An agent/2 written against another DDS set-up, with two mistakes a foreign participant makes:
+// its AgentState writer is best-effort and volatile, and it registered the Clock type under a
+// name of its own. The set cannot start, and the world's failure says who differs, on which
+// topic and how, instead of only that agent/2 is missing.
+TEST(ForeignParticipant, AQosOrTypeNameThatDiffersIsNamedInTheStartUpFailure) {
+  namespace dds = eprosima::fastdds::dds;
+  test::ScratchDir dir("dds-foreign-qos");
+  const std::string profile = test::SourcePath("deploy/profiles/vigil.xml");
+  // The set starts first, as a user starts an external agent: a participant that exists before
+  // `vigil launch` maps the domain's shared-memory ports, and the launcher cannot clear what an
+  // earlier set left there (shm_cleanup.h, RemoveDomainPorts).
+  const auto bg = test::RunShell(
+      "{ " + std::string(VIGIL_CLI) + " launch " +
+      test::SourcePath("sim/scenarios/visitation-team.json") +
+      " --variant central --domain 173 --insecure --external agent/2 --discovery-timeout 10"
+      " --mission-time 5 --profile " +
+      profile + " --out " + dir.File("run") + " > " + dir.File("launch.out") + " 2>&1; echo $? > " +
+      dir.File("launch.rc") + "; } & echo $!");
+  const int launcher = std::stoi(bg.out);
+  // UDP on 127.0.0.1 only, as a participant of another vendor talks (docs/protocol.md, "Other DDS
+  // implementations"): it maps none of the set's shared-memory ports.
+  auto* factory = dds::DomainParticipantFactory::get_instance();
+  dds::DomainParticipantQos pq;
+  pq.name("agent/2");
+  pq.transport().use_builtin_transports = false;
+  auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+  udp->interfaceWhiteList.emplace_back("127.0.0.1");
+  udp->maxInitialPeersRange = 64;
+  pq.transport().user_transports.push_back(udp);
+  eprosima::fastrtps::rtps::Locator_t peer;
+  eprosima::fastrtps::rtps::IPLocator::setIPv4(peer, "127.0.0.1");
+  pq.wire_protocol().builtin.initialPeersList.push_back(peer);
+  pq.wire_protocol().builtin.avoid_builtin_multicast = true;
+  dds::DomainParticipant* p = factory->create_participant(173, pq);
+  ASSERT_NE(p, nullptr);
+  dds::TypeSupport state(new vigil_idl::AgentStatePubSubType());
+  state.register_type(p);
+  dds::TypeSupport clock(new vigil_idl::ClockPubSubType());
+  clock.register_type(p, "Clock");
+  dds::PublisherQos pub_qos;
+  pub_qos.partition().push_back("agent/2");
+  dds::Publisher* pub = p->create_publisher(pub_qos);
+  dds::DataWriterQos wq = dds::DATAWRITER_QOS_DEFAULT;
+  wq.reliability().kind = dds::BEST_EFFORT_RELIABILITY_QOS;
+  wq.durability().kind = dds::VOLATILE_DURABILITY_QOS;
+  ASSERT_NE(
+      pub->create_datawriter(
+          p->create_topic("vigil/AgentState", state.get_type_name(), dds::TOPIC_QOS_DEFAULT), wq),
+      nullptr);
+  dds::Subscriber* sub = p->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+  ASSERT_NE(sub->create_datareader(p->create_topic("vigil/Clock", "Clock", dds::TOPIC_QOS_DEFAULT),
+                                   dds::DATAREADER_QOS_DEFAULT),
+            nullptr);
+  for (int i = 0; i < 600 && kill(launcher, 0) == 0; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  p->delete_contained_entities();
+  factory->delete_participant(p);
+  ASSERT_NE(kill(launcher, 0), 0) << "vigil launch did not finish";
+  const std::string all = test::ReadTextFile(dir.File("launch.out"));
+  EXPECT_NE(test::ReadTextFile(dir.File("launch.rc")), "0\n") << all;
+  EXPECT_NE(all.find("not every participant joined"), std::string::npos) << all;
+  EXPECT_NE(all.find("agent/2's writer of vigil/AgentState: best-effort"), std::string::npos)
+      << all;
+  EXPECT_NE(all.find("agent/2's reader of vigil/Clock: type 'Clock', not 'vigil_idl::Clock'"),
+            std::string::npos)
+      << all;
 }
 
 INSTANTIATE_TEST_SUITE_P(Sets, ExternalAgent, ::testing::Values(false, true),

@@ -232,6 +232,7 @@ int Launch(const std::vector<std::string>& args) {
   // What earlier killed sets left and nobody holds goes first (a newcomer on a dead process's
   // shared-memory port is not reliably discovered); then what this set creates is tracked.
   shm::RemoveLeftovers({}, 60.0);
+  shm::RemoveDomainPorts(domain);
   const auto shm_before = shm::Snapshot();
   // The launcher's own participant: it follows the Clock (to apply faults at their steps and to
   // learn whom the world dropped) and tells the world of deaths on vigil/Control.

@@ -1,5 +1,6 @@
 #include "tools/vigil/shm_cleanup.h"
 
+#include <cctype>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -74,6 +75,27 @@ std::vector<std::string> RemoveLeftovers(const std::set<std::string>& before, do
     fs::remove(fs::path(kDir) / n, ec);
   }
   return held;
+}
+
+int RemoveDomainPorts(int domain) {
+  const int first = 7400 + 250 * domain;
+  const auto used = InUse(false);
+  int removed = 0;
+  for (const auto& n : Snapshot()) {
+    if (used.count(n)) continue;
+    // "fastrtps_port<N>", "fastrtps_port<N>_el", "sem.fastrtps_port<N>_mutex", ...
+    const auto at = n.find("fastrtps_port");
+    if (at != 0 && n.rfind("sem.fastrtps_port", 0) != 0) continue;
+    const std::size_t digits = n.find("port") + 4;
+    std::size_t end = digits;
+    while (end < n.size() && std::isdigit(static_cast<unsigned char>(n[end]))) ++end;
+    if (end == digits || (end < n.size() && n[end] != '_')) continue;
+    const int port = std::stoi(n.substr(digits, end - digits));
+    if (port < first || port >= first + 250) continue;
+    std::error_code ec;
+    if (fs::remove(fs::path(kDir) / n, ec)) ++removed;
+  }
+  return removed;
 }
 
 }  // namespace vigil::shm

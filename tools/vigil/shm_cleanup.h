@@ -23,5 +23,11 @@ std::set<std::string> Snapshot();
 /// exits, and nobody would remove it after that).
 std::vector<std::string> RemoveLeftovers(const std::set<std::string>& before, double min_age,
                                          bool ignore_self = false);
+/// Removes the shared-memory port files of DDS domain `domain` (ports 7400 + 250 domain ...
+/// + 249, the RTPS default mapping) that no process holds, whatever their age; returns how many.
+/// A participant outside the set (an external agent, a test's) maps the set's ports while it
+/// sends to them, so they outlive a set that failed to start; a new set on the same ports was
+/// then never discovered, not even by its own world.
+int RemoveDomainPorts(int domain);
 
 }  // namespace vigil::shm
