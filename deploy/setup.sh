@@ -3,7 +3,9 @@
 # packages already installed are skipped, and nothing is downloaded when all are present.
 # clang, its sanitizer and libFuzzer runtimes (libclang-rt-14-dev) and llvm (llvm-symbolizer, for
 # the reports' line numbers) are for deploy/sanitize.sh and deploy/fuzz.sh; iproute2 (`ip`) for
-# the DDS process set the tsan job runs in a network namespace of its own.
+# the DDS process set the tsan job runs in a network namespace of its own; cyclonedds-dev and
+# cyclonedds-tools (Eclipse Cyclone DDS and its idlc) for tools/external_agent_cyclone, the
+# external agent on another vendor's DDS, and its test.
 #   usage: deploy/setup.sh            (as root, or with sudo available)
 set -euo pipefail
 
@@ -20,6 +22,7 @@ PACKAGES=(
   clang-format clang-tidy
   libcpp-httplib-dev iproute2 chromium curl
   clang libclang-rt-14-dev llvm
+  cyclonedds-dev cyclonedds-tools
 )
 
 missing=()
