@@ -16,7 +16,7 @@ if(TARGET vigil_dds)
 endif()
 vigil_warnings(vigil)
 
-foreach(sub external_agent_example)
+foreach(sub external_agent_example external_agent_cyclone)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt")
     add_subdirectory(${sub})
   endif()
