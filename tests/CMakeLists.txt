@@ -164,3 +164,11 @@ foreach(src ${_fuzz_srcs})
   vigil_warnings(${name})
   set_tests_properties(${name} PROPERTIES LABELS fuzz)
 endforeach()
+
+# The Cyclone DDS external agent (tools/external_agent_cyclone, built only when Cyclone is
+# installed) for tests/dds/cyclone_agent_test.cc; without it that test is skipped.
+if(TARGET vigil_cyclone_agent AND TARGET vigil_test_dds)
+  add_dependencies(vigil_test_dds vigil_cyclone_agent)
+  target_compile_definitions(vigil_test_dds
+                             PRIVATE VIGIL_CYCLONE_AGENT="$<TARGET_FILE:vigil_cyclone_agent>")
+endif()
