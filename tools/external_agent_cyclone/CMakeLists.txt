@@ -15,7 +15,12 @@ enable_language(C)  # idlc writes C
 # does not speak); structs annotated @final in the IDL are final either way.
 idlc_generate(TARGET vigil_cyclone_types FILES "${VIGIL_SOURCE_ROOT}/idl/dds/vigil.idl"
               DEFAULT_EXTENSIBILITY final)
+# The generated C in a library of its own, compiled without vigil's warnings (C++ flags that C
+# refuses), as the Fast DDS types are.
+add_library(vigil_cyclone_idl STATIC)
+target_link_libraries(vigil_cyclone_idl PRIVATE vigil_cyclone_types PUBLIC CycloneDDS::ddsc)
+target_include_directories(vigil_cyclone_idl PUBLIC "${CMAKE_CURRENT_BINARY_DIR}")
 add_executable(vigil_cyclone_agent cyclone_agent.cc)
-target_link_libraries(vigil_cyclone_agent PRIVATE vigil_cyclone_types CycloneDDS::ddsc)
+target_link_libraries(vigil_cyclone_agent PRIVATE vigil_cyclone_idl)
 set_target_properties(vigil_cyclone_agent PROPERTIES CXX_STANDARD 17)
 vigil_warnings(vigil_cyclone_agent)
