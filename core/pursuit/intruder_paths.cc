@@ -1,7 +1,9 @@
 #include "core/pursuit/intruder_paths.h"
 
 #include <algorithm>
+#include <bit>
 #include <limits>
+#include <unordered_map>
 
 namespace vigil::pursuit {
 
@@ -128,18 +130,21 @@ InterceptionModel::InterceptionModel(const PathSet& paths, const SpeedDistributi
       occ[node].push_back({static_cast<int>(a), p.distance[b]});
     }
   }
+  // One group per distinct distance, its paths in increasing index (the order occurrences were
+  // listed in), its mass summed in that order; then the groups in increasing distance.
+  std::unordered_map<double, std::size_t> group_of;
   for (std::size_t node = 0; node < occ.size(); ++node) {
-    auto& o = occ[node];
-    std::sort(o.begin(), o.end(), [](const Occurrence& x, const Occurrence& y) {
-      return x.distance != y.distance ? x.distance < y.distance : x.path < y.path;
-    });
-    for (const auto& e : o) {
-      auto& groups = by_node_[node];
-      if (groups.empty() || groups.back().distance != e.distance)
-        groups.push_back({e.distance, 0.0, {}});
-      groups.back().mass += path_probability_[static_cast<std::size_t>(e.path)];
-      groups.back().paths.push_back(e.path);
+    auto& groups = by_node_[node];
+    group_of.clear();
+    for (const auto& e : occ[node]) {
+      const auto [it, added] = group_of.try_emplace(e.distance, groups.size());
+      if (added) groups.push_back({e.distance, 0.0, {}});
+      Group& g = groups[it->second];
+      g.mass += path_probability_[static_cast<std::size_t>(e.path)];
+      g.paths.push_back(e.path);
     }
+    std::sort(groups.begin(), groups.end(),
+              [](const Group& x, const Group& y) { return x.distance < y.distance; });
   }
   // Speeds farther than 8 sigma from the mean carry < 1e-15 of the mass: intervals outside this
   // band are skipped and intervals are clipped to it (the result changes by less than 1e-14).
@@ -245,6 +250,33 @@ double InterceptionModel::CaptureProbability(const std::vector<int>& loitered, d
     i = j;
   }
   return std::clamp(total, 0.0, 1.0);
+}
+
+std::size_t CaptureMemo::KeyHash::operator()(const Key& k) const {
+  std::uint64_t h = k.t_i * 0x9e3779b97f4a7c15ULL ^ (k.t_f + 0x632be59bd9b4e019ULL) ^ k.count;
+  for (int n : k.nodes) h = (h ^ static_cast<std::uint64_t>(n + 1)) * 0x100000001b3ULL;
+  return static_cast<std::size_t>(h ^ (h >> 29));
+}
+
+void CaptureMemo::Reset(const InterceptionModel* model) {
+  model_ = model;
+  answers_.clear();
+}
+
+double CaptureMemo::CaptureProbability(const std::vector<int>& loitered, double t_i, double t_f) {
+  if (model_ == nullptr) return 0.0;
+  if (model_->empty() || loitered.empty() || loitered.size() > kMaxNodes)
+    return model_->CaptureProbability(loitered, t_i, t_f);
+  Key key;
+  key.t_i = std::bit_cast<std::uint64_t>(t_i);
+  key.t_f = std::bit_cast<std::uint64_t>(t_f);
+  key.count = loitered.size();
+  std::copy(loitered.begin(), loitered.end(), key.nodes.begin());
+  const auto it = answers_.find(key);
+  if (it != answers_.end()) return it->second;
+  const double p = model_->CaptureProbability(loitered, t_i, t_f);
+  answers_.emplace(key, p);
+  return p;
 }
 
 }  // namespace vigil::pursuit

@@ -20,7 +20,9 @@
 ///   agents) as the probability of a union of speed intervals, never as a sum, so
 ///   P_capture <= 1.
 
+#include <array>
 #include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 #include "core/common/stop_condition.h"
@@ -96,6 +98,34 @@ class InterceptionModel {
   std::vector<double> path_probability_;
   std::vector<std::vector<Group>> by_node_;  ///< sorted by distance
   std::vector<char> repeats_;                ///< some path passes this node twice
+};
+
+/// Remembers the answers of one InterceptionModel's CaptureProbability by their exact arguments
+/// (the loitered nodes in order, t_i and t_f bit for bit), so a planner that evaluates the same
+/// step many times (localSearch replays shared prefixes; mobileAgentsAction meets the same
+/// arrival times on many branches) pays for each distinct one once. Every answer is the model's
+/// own, bit for bit. One memo per thread; it borrows the model, which must outlive its use.
+class CaptureMemo {
+ public:
+  /// Forgets every answer and serves `model` from now on (nullptr: none).
+  void Reset(const InterceptionModel* model);
+  /// model.CaptureProbability(loitered, t_i, t_f), computed once per distinct argument.
+  double CaptureProbability(const std::vector<int>& loitered, double t_i, double t_f);
+  const InterceptionModel* model() const { return model_; }
+
+ private:
+  static constexpr std::size_t kMaxNodes = 6;  ///< longer loitered lists are not remembered
+  struct Key {
+    std::uint64_t t_i = 0, t_f = 0;
+    std::size_t count = 0;
+    std::array<int, kMaxNodes> nodes{};
+    bool operator==(const Key&) const = default;
+  };
+  struct KeyHash {
+    std::size_t operator()(const Key& k) const;
+  };
+  const InterceptionModel* model_ = nullptr;
+  std::unordered_map<Key, double, KeyHash> answers_;
 };
 
 }  // namespace vigil::pursuit

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "core/common/rng.h"
+#include "core/pursuit/planner_workspace.h"
 
 namespace vigil::pursuit {
 
@@ -21,39 +22,45 @@ struct Evaluation {
 
 class Evaluator {
  public:
-  Evaluator(const PursuitProblem& p, const TeamState& root, const InterceptionModel& im)
-      : p_(p), root_(root), im_(im), t_end_(root.time + p.search_depth) {}
+  Evaluator(const PursuitProblem& p, const TeamState& root, const InterceptionModel& im,
+            PlannerWorkspace& ws)
+      : p_(p), root_(root), im_(im), ws_(ws), t_end_(root.time + p.search_depth) {}
 
   /// Replays `routes`; when `rng` is given, idle agents with an exhausted route draw a random
   /// feasible team action instead (and the draw is appended to the routes).
-  Evaluation Run(Routes& routes, Rng* rng) const {
+  Evaluation Run(Routes& routes, Rng* rng) {
     Evaluation e;
-    TeamState s = root_;
+    // The state after each step lives in ws_.step[0] and [1] in turn (never the step's input).
+    const TeamState* s = &root_;
+    int out = 0;
     const int m = p_.agent_count();
     std::vector<std::size_t> idx(static_cast<std::size_t>(m), 0);
+    std::vector<char>& taken = taken_;
+    TeamAction& action = ws_.action;
     double cost = 0.0;
-    while (s.time < t_end_ - kTimeEps) {
-      TeamAction action(static_cast<std::size_t>(m), kKeep);
+    while (s->time < t_end_ - kTimeEps) {
+      action.assign(static_cast<std::size_t>(m), kKeep);
       if (rng != nullptr) {
-        const auto all = TeamActions(p_, s);
-        if (all.empty()) return e;
-        action = all[static_cast<std::size_t>(Uniform01(*rng) * static_cast<double>(all.size()))];
+        const std::size_t count = TeamActionsInto(p_, *s, ws_.actions);
+        if (count == 0) return e;
+        action =
+            ws_.actions[static_cast<std::size_t>(Uniform01(*rng) * static_cast<double>(count))];
         for (int j = 0; j < m; ++j) {
           if (action[static_cast<std::size_t>(j)] != kKeep)
             routes[static_cast<std::size_t>(j)].push_back(action[static_cast<std::size_t>(j)]);
         }
       } else {
-        std::vector<char> taken(static_cast<std::size_t>(p_.roads.node_count()), 0);
+        taken.assign(static_cast<std::size_t>(p_.roads.node_count()), 0);
         for (int j = 0; j < m; ++j) {
-          if (!IsIdle(s, j))
-            taken[static_cast<std::size_t>(s.agents[static_cast<std::size_t>(j)].node)] = 1;
+          if (!IsIdle(*s, j))
+            taken[static_cast<std::size_t>(s->agents[static_cast<std::size_t>(j)].node)] = 1;
         }
         for (int j = 0; j < m; ++j) {
-          if (!IsIdle(s, j)) continue;
+          if (!IsIdle(*s, j)) continue;
           const auto& route = routes[static_cast<std::size_t>(j)];
           auto& k = idx[static_cast<std::size_t>(j)];
           const int dest =
-              k < route.size() ? route[k++] : s.agents[static_cast<std::size_t>(j)].node;
+              k < route.size() ? route[k++] : s->agents[static_cast<std::size_t>(j)].node;
           action[static_cast<std::size_t>(j)] = dest;
         }
         for (int j = 0; j < m; ++j) {
@@ -65,20 +72,22 @@ class Evaluator {
         }
         for (int j = 0; j < m; ++j) {
           if (action[static_cast<std::size_t>(j)] == p_.roads.base() && !p_.FuelModelled() &&
-              s.agents[static_cast<std::size_t>(j)].node != p_.roads.base()) {
+              s->agents[static_cast<std::size_t>(j)].node != p_.roads.base()) {
             return e;
           }
         }
       }
-      StepOutcome out = ApplyStep(p_, s, action, im_, t_end_);
-      if (!out.feasible) return e;
-      cost += out.cost;
-      e.plan.push_back(std::move(action));
-      s = std::move(out.next);
+      StepOutcome& step = ws_.step[out];
+      ApplyStepInto(p_, *s, action, im_, t_end_, step, &ws_.memo);
+      if (!step.feasible) return e;
+      cost += step.cost;
+      e.plan.push_back(action);
+      s = &step.next;
+      out ^= 1;
     }
     e.feasible = true;
     e.cost = cost;
-    e.end = s.time;
+    e.end = s->time;
     e.used = rng != nullptr ? std::vector<std::size_t>() : idx;
     if (rng != nullptr) {
       for (const auto& route : routes) e.used.push_back(route.size());
@@ -90,6 +99,8 @@ class Evaluator {
   const PursuitProblem& p_;
   const TeamState& root_;
   const InterceptionModel& im_;
+  PlannerWorkspace& ws_;
+  std::vector<char> taken_;
   double t_end_;
 };
 
@@ -103,12 +114,15 @@ bool Better(const PursuitProblem& p, const TeamState& root, const Evaluation& a,
 }  // namespace
 
 PlanResult LocalSearch(const PursuitProblem& problem, const PlanRequest& request,
-                       std::uint64_t seed, const StopCondition& stop) {
+                       std::uint64_t seed, const StopCondition& stop, PlannerWorkspace* workspace) {
   const auto start = std::chrono::steady_clock::now();
+  PlannerWorkspace local;
+  PlannerWorkspace& ws = workspace != nullptr ? *workspace : local;
   PlanResult r;
   const InterceptionModel interception =
       BuildInterception(problem, request, stop, &r.intruder_paths, &r.belief);
-  const Evaluator eval(problem, request.state, interception);
+  ws.memo.Reset(&interception);
+  Evaluator eval(problem, request.state, interception, ws);
   Rng rng = MakeRng(seed, 0x10ca15ea4c4ULL);
   std::vector<int> options;
   options.reserve(static_cast<std::size_t>(problem.stationary_count()) + 1);
@@ -180,6 +194,7 @@ PlanResult LocalSearch(const PursuitProblem& problem, const PlanRequest& request
     }
   }
 
+  ws.memo.Reset(nullptr);
   if (best.feasible) {
     r.action = best.plan.front();
     r.plan = best.plan;

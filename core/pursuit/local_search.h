@@ -15,7 +15,10 @@ namespace vigil::pursuit {
 
 /// The planner behind pursuit::Solve with PlannerKind::kLocal (callers use Solve, which
 /// validates). `problem` and `request` must be valid; the random sequences come from `seed`.
+/// `workspace` (may be null: a fresh one) holds the replay's buffers; the plan does not depend
+/// on what it held before.
 PlanResult LocalSearch(const PursuitProblem& problem, const PlanRequest& request,
-                       std::uint64_t seed, const StopCondition& stop);
+                       std::uint64_t seed, const StopCondition& stop,
+                       PlannerWorkspace* workspace = nullptr);
 
 }  // namespace vigil::pursuit

@@ -4,51 +4,56 @@
 #include <chrono>
 #include <limits>
 
+#include "core/pursuit/planner_workspace.h"
+
 namespace vigil::pursuit {
 
 namespace {
-
-struct Child {
-  StepOutcome out;
-  TeamAction action;
-  double cost;  // cost of the sequence up to and including this step
-};
-
-struct Frame {
-  std::vector<Child> children;
-  std::size_t next = 0;
-};
 
 constexpr std::size_t kMaxDepth = 100000;  // memory guard for absurd horizons
 
 }  // namespace
 
 PlanResult MobileAgentsAction(const PursuitProblem& problem, const PlanRequest& request,
-                              const StopCondition& stop) {
+                              const StopCondition& stop, PlannerWorkspace* workspace) {
   const auto start = std::chrono::steady_clock::now();
+  PlannerWorkspace local;
+  PlannerWorkspace& ws = workspace != nullptr ? *workspace : local;
   PlanResult r;
   const InterceptionModel interception =
       BuildInterception(problem, request, stop, &r.intruder_paths, &r.belief);
+  ws.memo.Reset(&interception);
   const double t_end = request.state.time + problem.search_depth;
   const double inf = std::numeric_limits<double>::infinity();
 
-  auto expand = [&](const TeamState& state, double cost_so_far) {
-    Frame f;
-    for (auto& action : TeamActions(problem, state)) {
-      StepOutcome out = ApplyStep(problem, state, action, interception, t_end);
+  // Fills frame `depth` with the feasible children of `state`, in visiting order.
+  auto expand = [&](std::size_t depth, const TeamState& state, double cost_so_far) {
+    ActionFrame& f = ws.Frame(depth);
+    const std::size_t count = TeamActionsInto(problem, state, f.actions);
+    if (f.children.size() < count) f.children.resize(count);
+    f.kept = 0;
+    f.next = 0;
+    for (std::size_t a = 0; a < count; ++a) {
+      ActionChild& c = f.children[f.kept];
+      ApplyStepInto(problem, state, f.actions[a], interception, t_end, c.out, &ws.memo);
       ++r.stats.nodes_expanded;
-      if (!out.feasible) {
+      if (!c.out.feasible) {
         ++r.stats.nodes_pruned;
         continue;
       }
-      const double c = cost_so_far + out.cost;
-      f.children.push_back({std::move(out), std::move(action), c});
+      c.action = a;
+      c.cost = cost_so_far + c.out.cost;
+      ++f.kept;
     }
-    std::sort(f.children.begin(), f.children.end(), [](const Child& a, const Child& b) {
-      return a.cost != b.cost ? a.cost < b.cost : a.action < b.action;
+    f.order.resize(f.kept);
+    for (std::size_t k = 0; k < f.kept; ++k) f.order[k] = static_cast<std::uint32_t>(k);
+    // (cost, action) is a strict order (the actions differ), so the visiting order is unique.
+    std::sort(f.order.begin(), f.order.end(), [&f](std::uint32_t x, std::uint32_t y) {
+      const ActionChild& a = f.children[x];
+      const ActionChild& b = f.children[y];
+      return a.cost != b.cost ? a.cost < b.cost : f.actions[a.action] < f.actions[b.action];
     });
-    stop.Charge(f.children.size() + 1);
-    return f;
+    stop.Charge(f.kept + 1);
   };
 
   double best = inf;
@@ -60,40 +65,48 @@ PlanResult MobileAgentsAction(const PursuitProblem& problem, const PlanRequest& 
   std::vector<TeamAction> deep_plan;
   double deep_cost = 0.0;
 
-  std::vector<Frame> stack;
-  std::vector<TeamAction> seq;
-  stack.push_back(expand(request.state, 0.0));
+  // seq[d] = the action taken at depth d on the current branch (it lives in frame d).
+  std::vector<const TeamAction*> seq;
+  auto sequence = [&seq](const TeamAction& last) {
+    std::vector<TeamAction> plan;
+    plan.reserve(seq.size() + 1);
+    for (const TeamAction* a : seq) plan.push_back(*a);
+    plan.push_back(last);
+    return plan;
+  };
+  std::size_t depth = 0;  // frames [0, depth] are live
+  expand(0, request.state, 0.0);
   bool stopped = false;
   std::string why;
-  while (!stack.empty()) {
-    Frame& f = stack.back();
-    if (f.next == f.children.size()) {
-      stack.pop_back();
-      if (!seq.empty()) seq.pop_back();
+  for (;;) {
+    ActionFrame& f = ws.Frame(depth);
+    if (f.next == f.kept) {
+      if (depth == 0) break;
+      --depth;
+      seq.pop_back();
       continue;
     }
-    Child& c = f.children[f.next++];
+    const ActionChild& c = f.children[f.order[f.next++]];
+    const TeamAction& action = f.actions[c.action];
     if (!best_first.empty() && c.cost > best + 1e-9 * std::max(1.0, best)) {
       // Children are sorted by cost: every remaining sibling is pruned by the bound too.
-      r.stats.nodes_pruned += f.children.size() - f.next + 1;
-      f.next = f.children.size();
+      r.stats.nodes_pruned += f.kept - f.next + 1;
+      f.next = f.kept;
       continue;
     }
-    const TeamAction& first = seq.empty() ? c.action : seq.front();
+    const TeamAction& first = seq.empty() ? action : *seq.front();
     if (c.out.next.time >= t_end - kTimeEps) {
       if (BetterPlan(problem, request.state, c.cost, first, best, best_first)) {
         best = c.cost;
         best_first = first;
-        best_plan = seq;
-        best_plan.push_back(c.action);
+        best_plan = sequence(action);
         best_end = c.out.next.time;
       }
       continue;
     }
     if (c.out.next.time > deep_time) {
       deep_time = c.out.next.time;
-      deep_plan = seq;
-      deep_plan.push_back(c.action);
+      deep_plan = sequence(action);
       deep_cost = c.cost;
     }
     if (stop.ShouldStop()) {
@@ -101,16 +114,16 @@ PlanResult MobileAgentsAction(const PursuitProblem& problem, const PlanRequest& 
       why = "stop condition fired";
       break;
     }
-    if (stack.size() >= kMaxDepth) {
+    if (depth + 1 >= kMaxDepth) {
       stopped = true;
       why = "search depth guard reached";
       break;
     }
-    seq.push_back(c.action);
-    TeamState next_state = c.out.next;  // `c` dies when the stack grows
-    const double next_cost = c.cost;
-    stack.push_back(expand(next_state, next_cost));
+    seq.push_back(&action);
+    ++depth;
+    expand(depth, c.out.next, c.cost);  // frame `depth - 1`, holding `c`, is left as it is
   }
+  ws.memo.Reset(nullptr);
 
   if (!best_first.empty()) {
     r.action = best_first;

@@ -15,8 +15,9 @@
 namespace vigil::pursuit {
 
 /// The planner behind pursuit::Solve with PlannerKind::kAction (callers use Solve, which
-/// validates). `problem` and `request` must be valid.
+/// validates). `problem` and `request` must be valid. `workspace` (may be null: a fresh one)
+/// holds the search's buffers; the plan does not depend on what it held before.
 PlanResult MobileAgentsAction(const PursuitProblem& problem, const PlanRequest& request,
-                              const StopCondition& stop);
+                              const StopCondition& stop, PlannerWorkspace* workspace = nullptr);
 
 }  // namespace vigil::pursuit

@@ -5,6 +5,7 @@
 
 #include "core/pursuit/local_search.h"
 #include "core/pursuit/mobile_agents_action.h"
+#include "core/pursuit/planner_workspace.h"
 
 namespace vigil::pursuit {
 
@@ -52,15 +53,27 @@ Validation PlanOptions::Validate() const {
   return std::nullopt;
 }
 
-PlanResult Solve(const PlanProblem& problem, const PlanOptions& options, const StopCondition& stop,
-                 const ProgressFn& progress) {
+Planner::Planner() : workspace_(std::make_unique<PlannerWorkspace>()) {}
+Planner::~Planner() = default;
+Planner::Planner(Planner&&) noexcept = default;
+Planner& Planner::operator=(Planner&&) noexcept = default;
+
+PlanResult Planner::Solve(const PlanProblem& problem, const PlanOptions& options,
+                          const StopCondition& stop, const ProgressFn& progress) {
   PlanResult r;
   if (r.RejectInvalid(problem.Validate()) || r.RejectInvalid(options.Validate())) return r;
+  if (!workspace_) workspace_ = std::make_unique<PlannerWorkspace>();  // moved from
   r = options.planner == PlannerKind::kLocal
-          ? LocalSearch(problem.problem, problem.request, options.seed, stop)
-          : MobileAgentsAction(problem.problem, problem.request, stop);
+          ? LocalSearch(problem.problem, problem.request, options.seed, stop, workspace_.get())
+          : MobileAgentsAction(problem.problem, problem.request, stop, workspace_.get());
   if (progress) progress({r.stats.nodes_expanded, r.stats.nodes_expanded});
   return r;
+}
+
+PlanResult Solve(const PlanProblem& problem, const PlanOptions& options, const StopCondition& stop,
+                 const ProgressFn& progress) {
+  Planner planner;
+  return planner.Solve(problem, options, stop, progress);
 }
 
 const char* PlannerName(PlannerKind kind) {

@@ -7,6 +7,7 @@
 /// planner-agnostic.
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -60,12 +61,34 @@ struct PlanResult : SolveSummary {
   PathSummary belief;
 };
 
-/// Plans one decision with options.planner. Returns an action for every idle agent whatever the
-/// stop condition says: when it fires, the best plan found so far (status kStopped). kOptimal
-/// (mobileAgentsAction completed: stats.proven_bound = the cost, the least over every sequence
-/// within t_search), kFeasible (localSearch), kInfeasible / kFailed (no feasible sequence; idle
-/// agents loiter), kInvalid (no action). `progress` is called once, at the end, with the nodes
-/// expanded: a decision is short.
+class PlannerWorkspace;
+
+/// A planner that keeps its working memory (search frames, step buffers, the capture memo)
+/// from one decision to the next, so that a mission's decisions stop allocating once the buffers
+/// have grown: hold one per mission loop (sim::PursuitCoordinator does). Plans are those of
+/// pursuit::Solve, bit for bit: nothing a decision computes is reused by the next. Not
+/// thread-safe: one Planner per thread.
+class Planner {
+ public:
+  Planner();
+  ~Planner();
+  Planner(Planner&&) noexcept;
+  Planner& operator=(Planner&&) noexcept;
+
+  /// pursuit::Solve with this planner's buffers.
+  PlanResult Solve(const PlanProblem& problem, const PlanOptions& options,
+                   const StopCondition& stop = {}, const ProgressFn& progress = {});
+
+ private:
+  std::unique_ptr<PlannerWorkspace> workspace_;
+};
+
+/// Plans one decision with options.planner (a Planner of its own for the call). Returns an action
+/// for every idle agent whatever the stop condition says: when it fires, the best plan found so far
+/// (status kStopped). kOptimal (mobileAgentsAction completed: stats.proven_bound = the cost, the
+/// least over every sequence within t_search), kFeasible (localSearch), kInfeasible / kFailed (no
+/// feasible sequence; idle agents loiter), kInvalid (no action). `progress` is called once, at the
+/// end, with the nodes expanded: a decision is short.
 PlanResult Solve(const PlanProblem& problem, const PlanOptions& options,
                  const StopCondition& stop = {}, const ProgressFn& progress = {});
 

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 
 namespace vigil::pursuit {
 
@@ -115,6 +114,14 @@ StepOutcome ApplyStep(const PursuitProblem& problem, const TeamState& state,
                       const TeamAction& action, const InterceptionModel& interception,
                       double cost_until) {
   StepOutcome out;
+  ApplyStepInto(problem, state, action, interception, cost_until, out);
+  return out;
+}
+
+void ApplyStepInto(const PursuitProblem& problem, const TeamState& state, const TeamAction& action,
+                   const InterceptionModel& interception, double cost_until, StepOutcome& out,
+                   CaptureMemo* memo) {
+  out.feasible = true;
   TeamState& next = out.next;
   next.agents = state.agents;
   const bool fuel = problem.FuelModelled();
@@ -172,19 +179,65 @@ StepOutcome ApplyStep(const PursuitProblem& problem, const TeamState& state,
           problem.deadlines[static_cast<std::size_t>(a.node)];
     }
   }
-  out.capture_probability = interception.CaptureProbability(loitered, state.time, t_cost);
+  out.capture_probability = memo != nullptr
+                                ? memo->CaptureProbability(loitered, state.time, t_cost)
+                                : interception.CaptureProbability(loitered, state.time, t_cost);
   out.overdue_integral = overdue;
   out.cost = problem.beta * dt_cost * (1.0 - out.capture_probability) + problem.gamma / n * overdue;
-  return out;
 }
 
 std::vector<TeamAction> TeamActions(const PursuitProblem& problem, const TeamState& state) {
+  std::vector<TeamAction> actions;
+  actions.resize(TeamActionsInto(problem, state, actions));
+  return actions;
+}
+
+namespace {
+
+// Idle agents k.. of `idle` choose their destinations; complete actions go to buffer[count++].
+struct ActionEnumerator {
+  int n, base;
+  bool fuel;
+  const std::vector<int>& idle;
+  std::vector<char>& taken;
+  TeamAction& current;
+  std::vector<TeamAction>& buffer;
+  std::size_t count = 0;
+
+  void Run(std::size_t k) {
+    if (k == idle.size()) {
+      if (count == buffer.size()) buffer.emplace_back();
+      buffer[count++] = current;  // assignment reuses the element's capacity
+      return;
+    }
+    const auto j = static_cast<std::size_t>(idle[k]);
+    for (int dest = 0; dest <= n; ++dest) {
+      if (dest == base) {
+        if (!fuel) continue;
+      } else if (taken[static_cast<std::size_t>(dest)]) {
+        continue;
+      }
+      current[j] = dest;
+      if (dest != base) taken[static_cast<std::size_t>(dest)] = 1;
+      Run(k + 1);
+      if (dest != base) taken[static_cast<std::size_t>(dest)] = 0;
+    }
+    current[j] = kKeep;
+  }
+};
+
+}  // namespace
+
+std::size_t TeamActionsInto(const PursuitProblem& problem, const TeamState& state,
+                            std::vector<TeamAction>& buffer) {
   const int m = problem.agent_count();
   const int n = problem.stationary_count();
   const int base = problem.roads.base();
-  const bool fuel = problem.FuelModelled();
-  std::vector<char> taken(static_cast<std::size_t>(n + 1), 0);
-  std::vector<int> idle;
+  thread_local std::vector<char> taken;
+  thread_local std::vector<int> idle;
+  thread_local TeamAction current;
+  taken.assign(static_cast<std::size_t>(n + 1), 0);
+  idle.clear();
   for (int j = 0; j < m; ++j) {
     if (IsIdle(state, j)) {
       idle.push_back(j);
@@ -192,29 +245,10 @@ std::vector<TeamAction> TeamActions(const PursuitProblem& problem, const TeamSta
       taken[static_cast<std::size_t>(state.agents[static_cast<std::size_t>(j)].node)] = 1;
     }
   }
-  std::vector<TeamAction> actions;
-  TeamAction current(static_cast<std::size_t>(m), kKeep);
-  std::function<void(std::size_t)> rec = [&](std::size_t k) {
-    if (k == idle.size()) {
-      actions.push_back(current);
-      return;
-    }
-    const int j = idle[k];
-    for (int dest = 0; dest <= n; ++dest) {
-      if (dest == base) {
-        if (!fuel) continue;
-      } else if (taken[static_cast<std::size_t>(dest)]) {
-        continue;
-      }
-      current[static_cast<std::size_t>(j)] = dest;
-      if (dest != base) taken[static_cast<std::size_t>(dest)] = 1;
-      rec(k + 1);
-      if (dest != base) taken[static_cast<std::size_t>(dest)] = 0;
-    }
-    current[static_cast<std::size_t>(j)] = kKeep;
-  };
-  rec(0);
-  return actions;
+  current.assign(static_cast<std::size_t>(m), kKeep);
+  ActionEnumerator e{n, base, problem.FuelModelled(), idle, taken, current, buffer};
+  e.Run(0);
+  return e.count;
 }
 
 }  // namespace vigil::pursuit

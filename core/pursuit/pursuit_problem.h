@@ -103,6 +103,13 @@ StepOutcome ApplyStep(const PursuitProblem& problem, const TeamState& state,
                       const TeamAction& action, const InterceptionModel& interception,
                       double cost_until = std::numeric_limits<double>::infinity());
 
+/// ApplyStep into `out`, whose vectors keep their capacity (planners call it millions of times:
+/// no allocation once `out` has been used); the capture probability comes from `memo` when given
+/// (it must serve `interception`). The result is ApplyStep's, bit for bit.
+void ApplyStepInto(const PursuitProblem& problem, const TeamState& state, const TeamAction& action,
+                   const InterceptionModel& interception, double cost_until, StepOutcome& out,
+                   CaptureMemo* memo = nullptr);
+
 /// The integral over [0, dt] of max(0, -(x0 - s)) ds: the overdue slack of one stationary agent
 /// over a step, = (dt - x~(tau)) * (x_(tau+dt) + x_(tau)) / 2 of (3.52).
 double OverdueIntegral(double x0, double dt);
@@ -111,5 +118,10 @@ double OverdueIntegral(double x0, double dt);
 /// choose among the stationary agents (and the base when fuel is modelled); no two agents share a
 /// stationary destination; agents in flight keep theirs.
 std::vector<TeamAction> TeamActions(const PursuitProblem& problem, const TeamState& state);
+
+/// TeamActions into buffer[0, count), reusing the buffer's vectors (it grows when needed and never
+/// shrinks); returns count.
+std::size_t TeamActionsInto(const PursuitProblem& problem, const TeamState& state,
+                            std::vector<TeamAction>& buffer);
 
 }  // namespace vigil::pursuit

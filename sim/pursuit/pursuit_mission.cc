@@ -80,7 +80,7 @@ PlanResult PursuitCoordinator::Decide(const TeamState& state) {
   if (config_.planner_work_limit > 0) stop = StopCondition::AfterWork(config_.planner_work_limit);
   if (config_.planner_seconds > 0.0)
     stop = StopCondition::AnyOf({stop, StopCondition::AfterSeconds(config_.planner_seconds)});
-  PlanResult result = Solve({problem_, request}, options, stop);
+  PlanResult result = planner_.Solve({problem_, request}, options, stop);
   if (config_.on_decision) config_.on_decision(request, result);
   if (belief_paths_ > 0) belief_ = result.belief, belief_time_ = state.time;
   return result;

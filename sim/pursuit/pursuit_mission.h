@@ -100,7 +100,8 @@ class PursuitTeam {
   double overdue_ = 0.0, fuel_ = 0.0, airborne_ = 0.0;
 };
 
-/// The central authority: knowledge from queries, and the planner.
+/// The central authority: knowledge from queries, and the planner (one pursuit::Planner, whose
+/// buffers every decision reuses).
 class PursuitCoordinator {
  public:
   PursuitCoordinator(const pursuit::PursuitProblem& problem, const PursuitMissionConfig& config);
@@ -124,6 +125,7 @@ class PursuitCoordinator {
   const pursuit::PursuitProblem& problem_;
   PursuitMissionConfig config_;
   pursuit::CentralAuthority authority_;
+  pursuit::Planner planner_;  ///< its buffers serve every decision of the mission
   int decisions_ = 0;
   std::size_t belief_paths_ = 0;
   pursuit::PathSummary belief_;
