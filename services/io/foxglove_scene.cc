@@ -8,6 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sim/msg/mission.h"
+
 namespace vigil::io {
 
 namespace {
@@ -124,10 +126,9 @@ std::string Short(double v) {
 }
 
 std::string EventText(const pb::MissionEventPb& e) {
-  static const char* kinds[] = {
-      "visit",         "refuel",           "deadline missed",    "out of fuel",
-      "mission event", "participant lost", "participant joined", "variant changed"};
-  std::string s = e.kind() < 8 ? kinds[e.kind()] : "event " + std::to_string(e.kind());
+  std::string s = e.kind() <= static_cast<unsigned>(sim::kLastEventKind)
+                      ? sim::EventKindName(static_cast<sim::EventKind>(e.kind()))
+                      : "event " + std::to_string(e.kind());
   s += ": agent " + std::to_string(e.agent());
   if (e.node() >= 0) s += ", node " + std::to_string(e.node());
   if (e.value() != 0) s += ", value " + Short(e.value());

@@ -8,28 +8,6 @@
 namespace vigil::view {
 namespace {
 
-const char* EventName(sim::EventKind k) {
-  switch (k) {
-    case sim::EventKind::kVisit:
-      return "visit";
-    case sim::EventKind::kRefuel:
-      return "refuel";
-    case sim::EventKind::kDeadlineMissed:
-      return "deadline missed";
-    case sim::EventKind::kOutOfFuel:
-      return "out of fuel";
-    case sim::EventKind::kMission:
-      return "mission";
-    case sim::EventKind::kParticipantLost:
-      return "participant lost";
-    case sim::EventKind::kParticipantJoined:
-      return "participant joined";
-    case sim::EventKind::kVariantChanged:
-      return "variant changed";
-  }
-  return "event";
-}
-
 constexpr std::size_t kEventsShown = 60;
 
 nlohmann::json BeliefJson(const sim::PursuitBelief& b) {
@@ -98,7 +76,7 @@ void MissionView::Add(const sim::Envelope& e) {
     }
     if (m->kind == sim::EventKind::kParticipantLost) lost_.push_back(m->text);
     events_.push_back({{"n", event_count_++},
-                       {"kind", EventName(m->kind)},
+                       {"kind", sim::EventKindName(m->kind)},
                        {"time", m->time},
                        {"agent", m->agent},
                        {"node", m->node},

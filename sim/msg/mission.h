@@ -31,6 +31,33 @@ enum class EventKind : std::uint8_t {
 };
 inline constexpr EventKind kLastEventKind = EventKind::kVariantChanged;
 
+/// The one name of each event kind, for people: the view's event log (`kind`), the Foxglove log
+/// line of `vigil record export --mcap` and anything else that prints a kind. "visit", "refuel",
+/// "deadline missed", "out of fuel", "mission" (what happened is in the event's text),
+/// "participant lost", "participant joined", "variant changed"; "event" for a value outside the
+/// enum (a newer recording).
+constexpr const char* EventKindName(EventKind kind) {
+  switch (kind) {
+    case EventKind::kVisit:
+      return "visit";
+    case EventKind::kRefuel:
+      return "refuel";
+    case EventKind::kDeadlineMissed:
+      return "deadline missed";
+    case EventKind::kOutOfFuel:
+      return "out of fuel";
+    case EventKind::kMission:
+      return "mission";
+    case EventKind::kParticipantLost:
+      return "participant lost";
+    case EventKind::kParticipantJoined:
+      return "participant joined";
+    case EventKind::kVariantChanged:
+      return "variant changed";
+  }
+  return "event";
+}
+
 /// Texts of the pursuit mission's kMission events (the world writes them, the planner and the run
 /// metrics read them): value = the intruder's number, node = where (0 = the base).
 inline constexpr const char* kIntruderEnter = "intruder enter";

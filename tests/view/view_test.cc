@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "services/convert/runtime_convert.h"
+#include "services/io/foxglove_scene.h"
 #include "services/io/record_codec.h"
 #include "services/io/recording.h"
 #include "services/view/mission_view.h"
@@ -60,6 +61,29 @@ TEST(MissionView, AFrameHoldsPositionsHeadingsSlackMissesAndTheEventLog) {
   EXPECT_EQ(f["events"][0]["kind"], "deadline missed");
   EXPECT_EQ(f["events"][1]["n"], 1u);
   EXPECT_EQ(f["lost"], nlohmann::json::array({"agent/2"}));
+}
+
+// The view's event log and the Foxglove log line of an MCAP export name a kind alike
+// (sim::EventKindName): kMission is "mission" in both.
+TEST(MissionView, EventKindsAreNamedAsInTheFoxgloveLog) {
+  const auto spec = convert::LoadMissionSpec(SourcePath("sim/scenarios/visitation-team.json"));
+  view::MissionView v(spec);
+  const io::FoxgloveScene scene{pb::Scenario()};
+  std::set<std::string> names;
+  for (int k = 0; k <= static_cast<int>(sim::kLastEventKind); ++k) {
+    sim::MissionEvent e;
+    e.kind = static_cast<sim::EventKind>(k);
+    v.Add(At(1, e));
+    const std::string name = sim::EventKindName(e.kind);
+    names.insert(name);
+    EXPECT_EQ(v.Frame()["events"].back()["kind"], name) << k;
+    pb::MissionEventPb pb_event;
+    pb_event.set_kind(static_cast<std::uint32_t>(k));
+    const auto log = nlohmann::json::parse(scene.LogJson(pb_event, "world", 0));
+    EXPECT_EQ(log["message"].get<std::string>().rfind(name + ": agent 0", 0), 0u) << log["message"];
+  }
+  EXPECT_EQ(names.size(), static_cast<std::size_t>(sim::kLastEventKind) + 1) << "distinct names";
+  EXPECT_STREQ(sim::EventKindName(sim::EventKind::kMission), "mission");
 }
 
 // One in-process run of the shipped pursuit-A2 for the tests below (kept for the whole binary).
