@@ -74,17 +74,26 @@ void BM_VisitationExact(benchmark::State& state) {
 }
 BENCHMARK(BM_VisitationExact)->DenseRange(4, 10)->Unit(benchmark::kMillisecond);
 
-/// Instances near the feasibility boundary (deadlines 0.4-1.4 x n x mean travel time), one per
-/// iteration: Arg = seed, n = 9. Seed 1 is the instance that was undecided after 25 s with the
-/// 1024-state scan window (docs/measurements.md, "Solvers"); it is infeasible.
-void BM_VisitationExactHard(benchmark::State& state) {
+/// One exact search per iteration on RandomVisitationProblem(seed = Arg, n, lo, hi).
+void ExactRandom(benchmark::State& state, int n, double lo, double hi) {
   const auto seed = static_cast<std::uint64_t>(state.range(0));
-  const VisitationProblem p = RandomVisitationProblem(seed, 9, 0.4, 1.4);
+  const VisitationProblem p = RandomVisitationProblem(seed, n, lo, hi);
   VisitationResult r;
   for (auto _ : state) r = Solve(p, {.method = VisitationMethod::kExact});
   state.counters["states"] = static_cast<double>(r.stats.nodes_expanded);
   state.counters["feasible"] = r.status == SolveStatus::kOptimal;
 }
+
+/// Instances near the feasibility boundary (deadlines 0.4-1.4 x n x mean travel time), one per
+/// iteration: Arg = seed, n = 9. Seed 1 is the instance that was undecided after 25 s with the
+/// 1024-state scan window (docs/measurements.md, "Solvers"); it is infeasible.
+void BM_VisitationExactHard(benchmark::State& state) { ExactRandom(state, 9, 0.4, 1.4); }
 BENCHMARK(BM_VisitationExactHard)->Arg(1)->Arg(4)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+/// The two n = 10 instances of the generator (deadlines 0.5-1.0 x n x mean travel time) that took
+/// the longest of the 560-instance survey (docs/measurements.md, "Solvers"): Arg = seed 1, 14;
+/// both infeasible.
+void BM_VisitationExactHard10(benchmark::State& state) { ExactRandom(state, 10, 0.5, 1.0); }
+BENCHMARK(BM_VisitationExactHard10)->Arg(1)->Arg(14)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
