@@ -73,8 +73,16 @@ class DeadSet {
   }
 
   bool Query(const Tree& t, std::size_t k, const double* y) const {
-    if (!Geq(&t.hi[k * n_], y)) return false;
-    if (Geq(&t.lo[k * n_], y)) return true;
+    // One pass over the node's box: no vector in it dominates y when its maximum does not; every
+    // one does when its minimum does.
+    const double* hi = &t.hi[k * n_];
+    const double* lo = &t.lo[k * n_];
+    bool all = true;
+    for (std::size_t j = 0; j < n_; ++j) {
+      if (hi[j] < y[j]) return false;
+      all = all && lo[j] >= y[j];
+    }
+    if (all) return true;
     const Node& node = t.nodes[k];
     if (node.left == 0) {
       for (std::size_t v = node.begin; v < node.end; ++v) {
@@ -213,7 +221,7 @@ class Search {
   /// Necessary condition for any feasible future from (at, y): every object can be reached
   /// directly in time, and every pair in one order or the other (Euclidean times: no detour is
   /// faster, so a failure here is a failure of every continuation).
-  bool Reachable(int at, const double* y) const {
+  bool Reachable(int at, const double* y) {
     const double tol = -kSlackTolerance;
     for (int j = 0; j < n_; ++j) {
       if (j != at && y[Idx(j)] - t_(at, j) < tol) return false;
@@ -226,6 +234,38 @@ class Search {
         const bool kj = y[Idx(k)] - t_(at, k) >= tol && y[Idx(j)] - t_(at, k) - t_(k, j) >= tol;
         if (!jk && !kj) return false;
       }
+    }
+    return SetsReachable(at, y);
+  }
+
+  /// Necessary condition for every set S_k of the k objects with the least slack (k >= 3; the
+  /// pairs are checked exactly above): the walk from `at` that visits them, shortcut to S_k (no
+  /// detour is faster), enters each of them once from `at` or another member, so it takes at
+  /// least the sum over j in S_k of the least travel time into j from S_k + {at} \ {j}; the last
+  /// of them is visited no earlier, and no later than the greatest slack in S_k.
+  bool SetsReachable(int at, const double* y) {
+    std::vector<int>& order = order_;
+    order.clear();
+    for (int j = 0; j < n_; ++j) {
+      if (j != at) order.push_back(j);
+    }
+    std::sort(order.begin(), order.end(), [y](int a, int b) { return y[a] < y[b]; });
+    std::vector<double>& into = into_;  // least travel time into order[i] from the set so far
+    into.resize(order.size());
+    double bound = 0.0;
+    const double tol = 1e-6;  // far above the rounding of the sums; a miss only weakens pruning
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      const int j = order[k];
+      into[k] = t_(at, j);
+      for (std::size_t i = 0; i < k; ++i) {
+        const int o = order[i];
+        into[k] = std::min(into[k], t_(o, j));
+        const double better = std::min(into[i], t_(j, o));
+        bound -= into[i] - better;
+        into[i] = better;
+      }
+      bound += into[k];
+      if (k >= 2 && bound > y[Idx(j)] + tol) return false;
     }
     return true;
   }
@@ -262,6 +302,8 @@ class Search {
   std::vector<double> store_;  ///< Slack vectors of the frames, flat.
   std::vector<DeadSet> dead_;  ///< Per position: the dead slack vectors.
   std::vector<double> scratch_;
+  std::vector<int> order_;
+  std::vector<double> into_;
 };
 
 }  // namespace

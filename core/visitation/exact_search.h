@@ -18,7 +18,9 @@
 ///    function of the last max_i r_i / min T_ij steps), so the search ends, and if it ends
 ///    without a cycle no infinite feasible sequence exists (König's lemma);
 ///  - a state where some object cannot be reached directly before its slack runs out is dead
-///    (the travel times are Euclidean, so no detour is faster).
+///    (the travel times are Euclidean, so no detour is faster), and so is one where neither order
+///    of some pair, or no walk through the k objects of least slack (a lower bound on its length:
+///    the least travel time into each of them), meets their slack (docs/visitation.md).
 
 #include <cstdint>
 
