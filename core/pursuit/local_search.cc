@@ -1,5 +1,6 @@
 #include "core/pursuit/local_search.h"
 
+#include <algorithm>
 #include <chrono>
 #include <limits>
 
@@ -15,7 +16,8 @@ using Routes = std::vector<std::vector<int>>;
 struct Evaluation {
   bool feasible = false;
   double cost = std::numeric_limits<double>::infinity();
-  std::vector<TeamAction> plan;
+  TeamAction first;        // the plan's first team action
+  std::vector<int> steps;  // the plan, one team action of agent_count() entries after another
   std::vector<std::size_t> used;  // route entries consumed per agent
   double end = 0.0;
 };
@@ -34,7 +36,9 @@ class Evaluator {
     const TeamState* s = &root_;
     int out = 0;
     const int m = p_.agent_count();
-    std::vector<std::size_t> idx(static_cast<std::size_t>(m), 0);
+    std::vector<std::size_t>& idx = idx_;
+    idx.assign(static_cast<std::size_t>(m), 0);
+    e.steps.reserve(steps_hint_);
     std::vector<char>& taken = taken_;
     TeamAction& action = ws_.action;
     double cost = 0.0;
@@ -81,10 +85,12 @@ class Evaluator {
       ApplyStepInto(p_, *s, action, im_, t_end_, step, &ws_.memo);
       if (!step.feasible) return e;
       cost += step.cost;
-      e.plan.push_back(action);
+      if (e.steps.empty()) e.first = action;
+      e.steps.insert(e.steps.end(), action.begin(), action.end());
       s = &step.next;
       out ^= 1;
     }
+    steps_hint_ = std::max(steps_hint_, e.steps.size());
     e.feasible = true;
     e.cost = cost;
     e.end = s->time;
@@ -101,6 +107,8 @@ class Evaluator {
   const InterceptionModel& im_;
   PlannerWorkspace& ws_;
   std::vector<char> taken_;
+  std::vector<std::size_t> idx_;
+  std::size_t steps_hint_ = 0;  // the longest plan so far: its size is reserved for the next
   double t_end_;
 };
 
@@ -108,7 +116,7 @@ bool Better(const PursuitProblem& p, const TeamState& root, const Evaluation& a,
             const Evaluation& b) {
   if (!a.feasible) return false;
   if (!b.feasible) return true;
-  return BetterPlan(p, root, a.cost, a.plan.front(), b.cost, b.plan.front());
+  return BetterPlan(p, root, a.cost, a.first, b.cost, b.first);
 }
 
 }  // namespace
@@ -196,8 +204,11 @@ PlanResult LocalSearch(const PursuitProblem& problem, const PlanRequest& request
 
   ws.memo.Reset(nullptr);
   if (best.feasible) {
-    r.action = best.plan.front();
-    r.plan = best.plan;
+    r.action = best.first;
+    const auto m = static_cast<std::size_t>(problem.agent_count());
+    for (std::size_t k = 0; k < best.steps.size(); k += m)
+      r.plan.emplace_back(best.steps.begin() + static_cast<std::ptrdiff_t>(k),
+                          best.steps.begin() + static_cast<std::ptrdiff_t>(k + m));
     r.cost = best.cost;
     r.plan_end = best.end;
     r.status = stopped ? SolveStatus::kStopped : SolveStatus::kFeasible;
