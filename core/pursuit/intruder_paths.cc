@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <bit>
 #include <limits>
-#include <unordered_map>
 
 namespace vigil::pursuit {
 
@@ -132,14 +131,27 @@ InterceptionModel::InterceptionModel(const PathSet& paths, const SpeedDistributi
   }
   // One group per distinct distance, its paths in increasing index (the order occurrences were
   // listed in), its mass summed in that order; then the groups in increasing distance.
-  std::unordered_map<double, std::size_t> group_of;
+  // Open addressing on the distance's bits (distances are > 0 and finite, so equal bits are
+  // equal values): slot -> group index + 1, 0 = empty.
+  std::vector<std::uint32_t> slots;
   for (std::size_t node = 0; node < occ.size(); ++node) {
     auto& groups = by_node_[node];
-    group_of.clear();
+    std::size_t capacity = 16;
+    while (capacity < 2 * occ[node].size()) capacity *= 2;
+    slots.assign(capacity, 0);
     for (const auto& e : occ[node]) {
-      const auto [it, added] = group_of.try_emplace(e.distance, groups.size());
-      if (added) groups.push_back({e.distance, 0.0, {}});
-      Group& g = groups[it->second];
+      const auto bits = std::bit_cast<std::uint64_t>(e.distance);
+      std::size_t h = static_cast<std::size_t>((bits * 0x9e3779b97f4a7c15ULL) >> 20);
+      for (;; ++h) {
+        std::uint32_t& slot = slots[h & (capacity - 1)];
+        if (slot == 0) {
+          groups.push_back({e.distance, 0.0, {}});
+          slot = static_cast<std::uint32_t>(groups.size());
+          break;
+        }
+        if (groups[slot - 1].distance == e.distance) break;
+      }
+      Group& g = groups[slots[h & (capacity - 1)] - 1];
       g.mass += path_probability_[static_cast<std::size_t>(e.path)];
       g.paths.push_back(e.path);
     }
