@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <initializer_list>
+#include <limits>
 #include <numeric>
 
 #include "core/visitation/heuristic_solver.h"
@@ -23,20 +26,19 @@ class DeadSet {
  public:
   explicit DeadSet(int n) : n_(static_cast<std::size_t>(n)) {}
 
-  /// Some stored vector d has d >= y componentwise.
-  bool Dominates(const double* y) const {
+  /// A vector w >= y componentwise such that every vector <= w is dominated by a stored one (a
+  /// stored vector, or the componentwise minimum of a k-d node's), or nullptr when none is.
+  const double* Dominates(const double* y) const {
     for (std::size_t v = buffer_.size() / n_; v-- > 0;) {  // newest first
-      if (Geq(&buffer_[v * n_], y)) return true;
+      if (Geq(&buffer_[v * n_], y)) return &buffer_[v * n_];
     }
     for (std::size_t t = trees_.size(); t-- > 0;) {  // smallest (newest) tree first
-      if (Query(trees_[t], 0, y)) return true;
+      if (const double* w = Query(trees_[t], 0, y)) return w;
     }
-    return false;
+    return nullptr;
   }
 
-  /// Adds d. (No stored vector dominates it: it was not dominated when it was expanded, and the
-  /// only states that died meanwhile are its descendants, one of which dominating it at the same
-  /// position would have closed a cycle.)
+  /// Adds d: every vector <= d is dead.
   void Insert(const double* d) {
     buffer_.insert(buffer_.end(), d, d + n_);
     if (buffer_.size() < kBuffer * n_) return;
@@ -72,25 +74,26 @@ class DeadSet {
     return true;
   }
 
-  bool Query(const Tree& t, std::size_t k, const double* y) const {
+  const double* Query(const Tree& t, std::size_t k, const double* y) const {
     // One pass over the node's box: no vector in it dominates y when its maximum does not; every
     // one does when its minimum does.
     const double* hi = &t.hi[k * n_];
     const double* lo = &t.lo[k * n_];
     bool all = true;
     for (std::size_t j = 0; j < n_; ++j) {
-      if (hi[j] < y[j]) return false;
+      if (hi[j] < y[j]) return nullptr;
       all = all && lo[j] >= y[j];
     }
-    if (all) return true;
+    if (all) return lo;
     const Node& node = t.nodes[k];
     if (node.left == 0) {
       for (std::size_t v = node.begin; v < node.end; ++v) {
-        if (Geq(&t.points[v * n_], y)) return true;
+        if (Geq(&t.points[v * n_], y)) return &t.points[v * n_];
       }
-      return false;
+      return nullptr;
     }
-    return Query(t, node.right, y) || Query(t, node.left, y);
+    if (const double* w = Query(t, node.right, y)) return w;
+    return Query(t, node.left, y);
   }
 
   Tree Build(std::vector<double> flat) const {
@@ -159,6 +162,7 @@ class Search {
         t_(p.TravelTimes()),
         stop_(stop),
         progress_(progress),
+        on_path_(static_cast<std::size_t>(n_)),
         dead_(static_cast<std::size_t>(n_), DeadSet(n_)) {}
 
   /// Returns the cycle segment (destinations, ending where it starts) or empty.
@@ -173,8 +177,17 @@ class Search {
       }
       Frame& f = frames_.back();
       if (f.next == f.children.size()) {  // every child explored: no infinite path from here
-        dead_[Idx(f.at)].Insert(&store_[f.offset]);
+        // Every state at f.at below its generalised vector is dead too: record that one, and
+        // pass the constraint it puts on the parent up (the step parent -> f.at subtracts a).
+        const double* w = &dead_bound_[f.offset];
+        dead_[Idx(f.at)].Insert(w);
+        if (frames_.size() >= 2) {
+          const Frame& parent = frames_[frames_.size() - 2];
+          Lift(parent, f.at, w);
+        }
         store_.resize(f.offset);
+        dead_bound_.resize(f.offset);
+        on_path_[Idx(f.at)].pop_back();
         frames_.pop_back();
         continue;
       }
@@ -183,26 +196,32 @@ class Search {
       const double a = t_(at, l);
       const double* xs = &store_[f.offset];
       // The step itself must be on time (3.9), then every object must stay reachable.
-      bool ok = true;
-      for (int j = 0; j < n_ && ok; ++j) ok = xs[Idx(j)] - a >= -kSlackTolerance;
+      // A failed condition holds for every state of f.at whose slack is no greater in the
+      // coordinates it reads (`why_`): those bound the generalised dead vector of f.
+      why_.clear();
+      for (int j = 0; j < n_ && why_.empty(); ++j) {
+        if (!(xs[Idx(j)] - a >= -kSlackTolerance)) why_.push_back(j);
+      }
       std::vector<double>& y = scratch_;
       y.assign(xs, xs + n_);
       for (auto& v : y) v -= a;
       y[Idx(l)] = r_(l);
-      ok = ok && Reachable(l, y.data());
-      if (!ok) {
+      if (!why_.empty() || !Reachable(l, y.data())) {
+        double* bound = &dead_bound_[f.offset];
+        for (int j : why_) bound[Idx(j)] = std::min(bound[Idx(j)], xs[Idx(j)]);
         ++stats.nodes_pruned;
         continue;
       }
       // A state on the current path at the same position that y dominates closes a cycle.
-      for (std::size_t g = 0; g < frames_.size(); ++g) {
-        if (frames_[g].at != l || !Dominates(y.data(), &store_[frames_[g].offset])) continue;
+      for (std::size_t g : on_path_[Idx(l)]) {  // in path order, as a scan of the path would
+        if (!Dominates(y.data(), &store_[frames_[g].offset])) continue;
         std::vector<int> cycle;
         for (std::size_t h = g + 1; h < frames_.size(); ++h) cycle.push_back(frames_[h].move);
         cycle.push_back(l);
         return cycle;
       }
-      if (DominatedByDead(l, y.data())) {
+      if (const double* w = dead_[Idx(l)].Dominates(y.data())) {
+        Lift(f, l, w);
         ++stats.nodes_pruned;
         continue;
       }
@@ -224,7 +243,7 @@ class Search {
   bool Reachable(int at, const double* y) {
     const double tol = -kSlackTolerance;
     for (int j = 0; j < n_; ++j) {
-      if (j != at && y[Idx(j)] - t_(at, j) < tol) return false;
+      if (j != at && y[Idx(j)] - t_(at, j) < tol) return Why({j});
     }
     for (int j = 0; j < n_; ++j) {
       if (j == at) continue;
@@ -232,7 +251,7 @@ class Search {
         if (k == at) continue;
         const bool jk = y[Idx(j)] - t_(at, j) >= tol && y[Idx(k)] - t_(at, j) - t_(j, k) >= tol;
         const bool kj = y[Idx(k)] - t_(at, k) >= tol && y[Idx(j)] - t_(at, k) - t_(k, j) >= tol;
-        if (!jk && !kj) return false;
+        if (!jk && !kj) return Why({j, k});
       }
     }
     return SetsReachable(at, y);
@@ -265,7 +284,10 @@ class Search {
         into[i] = better;
       }
       bound += into[k];
-      if (k >= 2 && bound > y[Idx(j)] + tol) return false;
+      if (k >= 2 && bound > y[Idx(j)] + tol) {
+        why_.assign(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(k + 1));
+        return false;
+      }
     }
     return true;
   }
@@ -277,7 +299,28 @@ class Search {
     return true;
   }
 
-  bool DominatedByDead(int at, const double* y) const { return dead_[Idx(at)].Dominates(y); }
+  /// Records the coordinates a failed condition read; returns false.
+  bool Why(std::initializer_list<int> coordinates) {
+    why_.assign(coordinates.begin(), coordinates.end());
+    return false;
+  }
+
+  /// The child of `parent` at `l` is dead for every slack vector <= w (w >= the child's): so is
+  /// every state of `parent` whose child is, i.e. whose slack x' has fl(x'_j - a) <= w_j for
+  /// j != l (x'_l does not matter: the visit resets it). The greatest such x'_j, found from
+  /// w_j + a downwards in floating point, is at least the parent's own x_j, which meets it.
+  void Lift(const Frame& parent, int l, const double* w) {
+    const double a = t_(parent.at, l);
+    const double* x = &store_[parent.offset];
+    double* bound = &dead_bound_[parent.offset];
+    for (int j = 0; j < n_; ++j) {
+      if (j == l) continue;
+      const double d = w[Idx(j)];
+      double v = d + a;
+      while (v - a > d) v = std::nextafter(v, -std::numeric_limits<double>::infinity());
+      bound[Idx(j)] = std::min(bound[Idx(j)], std::max(v, x[Idx(j)]));
+    }
+  }
 
   void Push(int at, int move, const double* x) {
     Frame f;
@@ -285,11 +328,14 @@ class Search {
     f.move = move;
     f.offset = store_.size();
     store_.insert(store_.end(), x, x + n_);
+    // No slack exceeds its deadline: r is the loosest bound a dead vector needs.
+    for (int j = 0; j < n_; ++j) dead_bound_.push_back(r_(j));
     for (int j = 0; j < n_; ++j) {
       if (j != at) f.children.push_back(j);
     }
     std::stable_sort(f.children.begin(), f.children.end(),
                      [x](int a, int b) { return x[a] < x[b]; });
+    on_path_[Idx(at)].push_back(frames_.size());
     frames_.push_back(std::move(f));
   }
 
@@ -300,6 +346,12 @@ class Search {
   const ProgressFn& progress_;
   std::vector<Frame> frames_;
   std::vector<double> store_;  ///< Slack vectors of the frames, flat.
+  /// Per frame, at its offset: the generalised dead vector so far, >= its slack vector; every
+  /// state at its position below it is dead once the frame's children are all explored.
+  std::vector<double> dead_bound_;
+  std::vector<int> why_;  ///< Coordinates read by the last failed condition.
+  /// Per position: the indices of the frames on the current path there, in path order.
+  std::vector<std::vector<std::size_t>> on_path_;
   std::vector<DeadSet> dead_;  ///< Per position: the dead slack vectors.
   std::vector<double> scratch_;
   std::vector<int> order_;

@@ -13,10 +13,11 @@
 ///    cycle: repeating the segment between them stays feasible forever (each pass starts with at
 ///    least the slack of the previous one, and the segment visits every object, so the second
 ///    pass is exactly periodic);
-///  - dead states: a state whose subtree holds no infinite path is recorded; any later state it
-///    dominates is dead too (dominance pruning). The state graph is finite (a state is a
-///    function of the last max_i r_i / min T_ij steps), so the search ends, and if it ends
-///    without a cycle no infinite feasible sequence exists (König's lemma);
+///  - dead states: a state whose subtree holds no infinite path is recorded, generalised to the
+///    greatest slack vector its children's reasons for dying allow (docs/visitation.md); any
+///    later state that vector dominates is dead too (dominance pruning). The state graph is finite
+///    (a state is a function of the last max_i r_i / min T_ij steps), so the search ends, and if it
+///    ends without a cycle no infinite feasible sequence exists (König's lemma);
 ///  - a state where some object cannot be reached directly before its slack runs out is dead
 ///    (the travel times are Euclidean, so no detour is faster), and so is one where neither order
 ///    of some pair, or no walk through the k objects of least slack (a lower bound on its length:
