@@ -6,6 +6,7 @@
 #include <initializer_list>
 #include <limits>
 #include <numeric>
+#include <utility>
 
 #include "core/visitation/heuristic_solver.h"
 #include "core/visitation/slack_dynamics.h"
@@ -196,19 +197,26 @@ class Search {
       const double a = t_(at, l);
       const double* xs = &store_[f.offset];
       // The step itself must be on time (3.9), then every object must stay reachable.
-      // A failed condition holds for every state of f.at whose slack is no greater in the
-      // coordinates it reads (`why_`): those bound the generalised dead vector of f.
+      // A failed condition fails for every state of f.at whose slack is below a threshold in
+      // the coordinates it reads (`why_`, in the child's slack): those bound f's dead vector.
       why_.clear();
-      for (int j = 0; j < n_ && why_.empty(); ++j) {
-        if (!(xs[Idx(j)] - a >= -kSlackTolerance)) why_.push_back(j);
+      int late = -1;
+      for (int j = 0; j < n_ && late < 0; ++j) {
+        if (!(xs[Idx(j)] - a >= -kSlackTolerance)) late = j;
       }
       std::vector<double>& y = scratch_;
       y.assign(xs, xs + n_);
       for (auto& v : y) v -= a;
       y[Idx(l)] = r_(l);
-      if (!why_.empty() || !Reachable(l, y.data())) {
+      if (late >= 0 || !Reachable(l, y.data())) {
         double* bound = &dead_bound_[f.offset];
-        for (int j : why_) bound[Idx(j)] = std::min(bound[Idx(j)], xs[Idx(j)]);
+        if (late >= 0) {
+          const double v = Greatest(a - kSlackTolerance, xs[Idx(late)],
+                                    [a](double u) { return !(u - a >= -kSlackTolerance); });
+          bound[Idx(late)] = std::min(bound[Idx(late)], v);
+        }
+        for (const auto& [j, limit] : why_)
+          bound[Idx(j)] = std::min(bound[Idx(j)], Before(limit, a, xs[Idx(j)]));
         ++stats.nodes_pruned;
         continue;
       }
@@ -243,7 +251,10 @@ class Search {
   bool Reachable(int at, const double* y) {
     const double tol = -kSlackTolerance;
     for (int j = 0; j < n_; ++j) {
-      if (j != at && y[Idx(j)] - t_(at, j) < tol) return Why({j});
+      if (j != at && y[Idx(j)] - t_(at, j) < tol) {
+        const double t = t_(at, j);
+        return Why({{j, Greatest(t + tol, y[Idx(j)], [t, tol](double u) { return u - t < tol; })}});
+      }
     }
     for (int j = 0; j < n_; ++j) {
       if (j == at) continue;
@@ -251,7 +262,7 @@ class Search {
         if (k == at) continue;
         const bool jk = y[Idx(j)] - t_(at, j) >= tol && y[Idx(k)] - t_(at, j) - t_(j, k) >= tol;
         const bool kj = y[Idx(k)] - t_(at, k) >= tol && y[Idx(j)] - t_(at, k) - t_(k, j) >= tol;
-        if (!jk && !kj) return Why({j, k});
+        if (!jk && !kj) return Why({Late(at, j, k, y, tol), Late(at, k, j, y, tol)});
       }
     }
     return SetsReachable(at, y);
@@ -285,7 +296,12 @@ class Search {
       }
       bound += into[k];
       if (k >= 2 && bound > y[Idx(j)] + tol) {
-        why_.assign(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(k + 1));
+        why_.clear();
+        for (std::size_t i = 0; i <= k; ++i) {
+          const int o = order[i];
+          why_.emplace_back(o, Greatest(bound - tol, y[Idx(o)],
+                                        [bound, tol](double u) { return bound > u + tol; }));
+        }
         return false;
       }
     }
@@ -299,10 +315,42 @@ class Search {
     return true;
   }
 
-  /// Records the coordinates a failed condition read; returns false.
-  bool Why(std::initializer_list<int> coordinates) {
-    why_.assign(coordinates.begin(), coordinates.end());
+  /// Why the order `first`, `second` from `at` fails (it does): the first visit late, or else
+  /// the second; the coordinate and the greatest slack there for which that part still fails.
+  std::pair<int, double> Late(int at, int first, int second, const double* y, double tol) const {
+    const double t1 = t_(at, first);
+    if (!(y[Idx(first)] - t1 >= tol))
+      return {first,
+              Greatest(t1 + tol, y[Idx(first)], [t1, tol](double u) { return u - t1 < tol; })};
+    const double t2 = t_(first, second);
+    return {second, Greatest(t1 + t2 + tol, y[Idx(second)],
+                             [t1, t2, tol](double u) { return !(u - t1 - t2 >= tol); })};
+  }
+
+  /// Records the coordinates a failed condition read, each with the greatest slack there for
+  /// which it still fails; returns false.
+  bool Why(std::initializer_list<std::pair<int, double>> reasons) {
+    why_.assign(reasons.begin(), reasons.end());
     return false;
+  }
+
+  /// The greatest v found from `start` down in floating point for which `fails(v)` holds (a
+  /// monotone condition: it holds below any value where it holds), and at least `known`, where it
+  /// holds. `start` is the threshold in real arithmetic, so a few steps suffice (64 at most).
+  template <class Fails>
+  static double Greatest(double start, double known, Fails fails) {
+    double v = start;
+    for (int step = 0; step < 64 && v > known; ++step) {
+      if (fails(v)) return v;
+      v = std::nextafter(v, -std::numeric_limits<double>::infinity());
+    }
+    return known;
+  }
+
+  /// The greatest slack x'_j before a step of `a` whose result fl(x'_j - a) is at most `d`, and
+  /// at least `x` (which meets it).
+  static double Before(double d, double a, double x) {
+    return Greatest(d + a, x, [d, a](double v) { return v - a <= d; });
   }
 
   /// The child of `parent` at `l` is dead for every slack vector <= w (w >= the child's): so is
@@ -314,11 +362,7 @@ class Search {
     const double* x = &store_[parent.offset];
     double* bound = &dead_bound_[parent.offset];
     for (int j = 0; j < n_; ++j) {
-      if (j == l) continue;
-      const double d = w[Idx(j)];
-      double v = d + a;
-      while (v - a > d) v = std::nextafter(v, -std::numeric_limits<double>::infinity());
-      bound[Idx(j)] = std::min(bound[Idx(j)], std::max(v, x[Idx(j)]));
+      if (j != l) bound[Idx(j)] = std::min(bound[Idx(j)], Before(w[Idx(j)], a, x[Idx(j)]));
     }
   }
 
@@ -349,7 +393,9 @@ class Search {
   /// Per frame, at its offset: the generalised dead vector so far, >= its slack vector; every
   /// state at its position below it is dead once the frame's children are all explored.
   std::vector<double> dead_bound_;
-  std::vector<int> why_;  ///< Coordinates read by the last failed condition.
+  /// The last failed condition: the coordinates it read, each with the greatest child slack there
+  /// for which it still fails.
+  std::vector<std::pair<int, double>> why_;
   /// Per position: the indices of the frames on the current path there, in path order.
   std::vector<std::vector<std::size_t>> on_path_;
   std::vector<DeadSet> dead_;  ///< Per position: the dead slack vectors.
