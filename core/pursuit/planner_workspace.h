@@ -31,6 +31,8 @@ struct ActionFrame {
   std::size_t next = 0;  ///< position in `order` of the next child to visit
 };
 
+/// What a Planner holds between decisions: mobileAgentsAction's frames, localSearch's replay
+/// buffers and the capture memo of the decision under way.
 class PlannerWorkspace {
  public:
   /// Frame `depth` of the search, created on first use; the frames' addresses are stable.
@@ -39,7 +41,7 @@ class PlannerWorkspace {
     return *frames_[depth];
   }
 
-  CaptureMemo memo;
+  CaptureMemo memo;  ///< reset to each decision's interception model, and to none after it
 
   /// localSearch's replay buffers: two step outcomes used in turn and the team action of a step.
   StepOutcome step[2];
