@@ -2,7 +2,11 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <initializer_list>
+#include <limits>
 #include <numeric>
+#include <utility>
 
 #include "core/visitation/heuristic_solver.h"
 #include "core/visitation/slack_dynamics.h"
@@ -23,20 +27,19 @@ class DeadSet {
  public:
   explicit DeadSet(int n) : n_(static_cast<std::size_t>(n)) {}
 
-  /// Some stored vector d has d >= y componentwise.
-  bool Dominates(const double* y) const {
+  /// A vector w >= y componentwise such that every vector <= w is dominated by a stored one (a
+  /// stored vector, or the componentwise minimum of a k-d node's), or nullptr when none is.
+  const double* Dominates(const double* y) const {
     for (std::size_t v = buffer_.size() / n_; v-- > 0;) {  // newest first
-      if (Geq(&buffer_[v * n_], y)) return true;
+      if (Geq(&buffer_[v * n_], y)) return &buffer_[v * n_];
     }
     for (std::size_t t = trees_.size(); t-- > 0;) {  // smallest (newest) tree first
-      if (Query(trees_[t], 0, y)) return true;
+      if (const double* w = Query(trees_[t], 0, y)) return w;
     }
-    return false;
+    return nullptr;
   }
 
-  /// Adds d. (No stored vector dominates it: it was not dominated when it was expanded, and the
-  /// only states that died meanwhile are its descendants, one of which dominating it at the same
-  /// position would have closed a cycle.)
+  /// Adds d: every vector <= d is dead.
   void Insert(const double* d) {
     buffer_.insert(buffer_.end(), d, d + n_);
     if (buffer_.size() < kBuffer * n_) return;
@@ -72,17 +75,26 @@ class DeadSet {
     return true;
   }
 
-  bool Query(const Tree& t, std::size_t k, const double* y) const {
-    if (!Geq(&t.hi[k * n_], y)) return false;
-    if (Geq(&t.lo[k * n_], y)) return true;
+  const double* Query(const Tree& t, std::size_t k, const double* y) const {
+    // One pass over the node's box: no vector in it dominates y when its maximum does not; every
+    // one does when its minimum does.
+    const double* hi = &t.hi[k * n_];
+    const double* lo = &t.lo[k * n_];
+    bool all = true;
+    for (std::size_t j = 0; j < n_; ++j) {
+      if (hi[j] < y[j]) return nullptr;
+      all = all && lo[j] >= y[j];
+    }
+    if (all) return lo;
     const Node& node = t.nodes[k];
     if (node.left == 0) {
       for (std::size_t v = node.begin; v < node.end; ++v) {
-        if (Geq(&t.points[v * n_], y)) return true;
+        if (Geq(&t.points[v * n_], y)) return &t.points[v * n_];
       }
-      return false;
+      return nullptr;
     }
-    return Query(t, node.right, y) || Query(t, node.left, y);
+    if (const double* w = Query(t, node.right, y)) return w;
+    return Query(t, node.left, y);
   }
 
   Tree Build(std::vector<double> flat) const {
@@ -151,6 +163,7 @@ class Search {
         t_(p.TravelTimes()),
         stop_(stop),
         progress_(progress),
+        on_path_(static_cast<std::size_t>(n_)),
         dead_(static_cast<std::size_t>(n_), DeadSet(n_)) {}
 
   /// Returns the cycle segment (destinations, ending where it starts) or empty.
@@ -165,8 +178,17 @@ class Search {
       }
       Frame& f = frames_.back();
       if (f.next == f.children.size()) {  // every child explored: no infinite path from here
-        dead_[Idx(f.at)].Insert(&store_[f.offset]);
+        // Every state at f.at below its generalised vector is dead too: record that one, and
+        // pass the constraint it puts on the parent up (the step parent -> f.at subtracts a).
+        const double* w = &dead_bound_[f.offset];
+        dead_[Idx(f.at)].Insert(w);
+        if (frames_.size() >= 2) {
+          const Frame& parent = frames_[frames_.size() - 2];
+          Lift(parent, f.at, w);
+        }
         store_.resize(f.offset);
+        dead_bound_.resize(f.offset);
+        on_path_[Idx(f.at)].pop_back();
         frames_.pop_back();
         continue;
       }
@@ -175,26 +197,39 @@ class Search {
       const double a = t_(at, l);
       const double* xs = &store_[f.offset];
       // The step itself must be on time (3.9), then every object must stay reachable.
-      bool ok = true;
-      for (int j = 0; j < n_ && ok; ++j) ok = xs[Idx(j)] - a >= -kSlackTolerance;
+      // A failed condition fails for every state of f.at whose slack is below a threshold in
+      // the coordinates it reads (`why_`, in the child's slack): those bound f's dead vector.
+      why_.clear();
+      int late = -1;
+      for (int j = 0; j < n_ && late < 0; ++j) {
+        if (!(xs[Idx(j)] - a >= -kSlackTolerance)) late = j;
+      }
       std::vector<double>& y = scratch_;
       y.assign(xs, xs + n_);
       for (auto& v : y) v -= a;
       y[Idx(l)] = r_(l);
-      ok = ok && Reachable(l, y.data());
-      if (!ok) {
+      if (late >= 0 || !Reachable(l, y.data())) {
+        double* bound = &dead_bound_[f.offset];
+        if (late >= 0) {
+          const double v = Greatest(a - kSlackTolerance, xs[Idx(late)],
+                                    [a](double u) { return !(u - a >= -kSlackTolerance); });
+          bound[Idx(late)] = std::min(bound[Idx(late)], v);
+        }
+        for (const auto& [j, limit] : why_)
+          bound[Idx(j)] = std::min(bound[Idx(j)], Before(limit, a, xs[Idx(j)]));
         ++stats.nodes_pruned;
         continue;
       }
       // A state on the current path at the same position that y dominates closes a cycle.
-      for (std::size_t g = 0; g < frames_.size(); ++g) {
-        if (frames_[g].at != l || !Dominates(y.data(), &store_[frames_[g].offset])) continue;
+      for (std::size_t g : on_path_[Idx(l)]) {  // in path order, as a scan of the path would
+        if (!Dominates(y.data(), &store_[frames_[g].offset])) continue;
         std::vector<int> cycle;
         for (std::size_t h = g + 1; h < frames_.size(); ++h) cycle.push_back(frames_[h].move);
         cycle.push_back(l);
         return cycle;
       }
-      if (DominatedByDead(l, y.data())) {
+      if (const double* w = dead_[Idx(l)].Dominates(y.data())) {
+        Lift(f, l, w);
         ++stats.nodes_pruned;
         continue;
       }
@@ -213,10 +248,13 @@ class Search {
   /// Necessary condition for any feasible future from (at, y): every object can be reached
   /// directly in time, and every pair in one order or the other (Euclidean times: no detour is
   /// faster, so a failure here is a failure of every continuation).
-  bool Reachable(int at, const double* y) const {
+  bool Reachable(int at, const double* y) {
     const double tol = -kSlackTolerance;
     for (int j = 0; j < n_; ++j) {
-      if (j != at && y[Idx(j)] - t_(at, j) < tol) return false;
+      if (j != at && y[Idx(j)] - t_(at, j) < tol) {
+        const double t = t_(at, j);
+        return Why({{j, Greatest(t + tol, y[Idx(j)], [t, tol](double u) { return u - t < tol; })}});
+      }
     }
     for (int j = 0; j < n_; ++j) {
       if (j == at) continue;
@@ -224,7 +262,47 @@ class Search {
         if (k == at) continue;
         const bool jk = y[Idx(j)] - t_(at, j) >= tol && y[Idx(k)] - t_(at, j) - t_(j, k) >= tol;
         const bool kj = y[Idx(k)] - t_(at, k) >= tol && y[Idx(j)] - t_(at, k) - t_(k, j) >= tol;
-        if (!jk && !kj) return false;
+        if (!jk && !kj) return Why({Late(at, j, k, y, tol), Late(at, k, j, y, tol)});
+      }
+    }
+    return SetsReachable(at, y);
+  }
+
+  /// Necessary condition for every set S_k of the k objects with the least slack (k >= 3; the
+  /// pairs are checked exactly above): the walk from `at` that visits them, shortcut to S_k (no
+  /// detour is faster), enters each of them once from `at` or another member, so it takes at
+  /// least the sum over j in S_k of the least travel time into j from S_k + {at} \ {j}; the last
+  /// of them is visited no earlier, and no later than the greatest slack in S_k.
+  bool SetsReachable(int at, const double* y) {
+    std::vector<int>& order = order_;
+    order.clear();
+    for (int j = 0; j < n_; ++j) {
+      if (j != at) order.push_back(j);
+    }
+    std::sort(order.begin(), order.end(), [y](int a, int b) { return y[a] < y[b]; });
+    std::vector<double>& into = into_;  // least travel time into order[i] from the set so far
+    into.resize(order.size());
+    double bound = 0.0;
+    const double tol = 1e-6;  // far above the rounding of the sums; a miss only weakens pruning
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      const int j = order[k];
+      into[k] = t_(at, j);
+      for (std::size_t i = 0; i < k; ++i) {
+        const int o = order[i];
+        into[k] = std::min(into[k], t_(o, j));
+        const double better = std::min(into[i], t_(j, o));
+        bound -= into[i] - better;
+        into[i] = better;
+      }
+      bound += into[k];
+      if (k >= 2 && bound > y[Idx(j)] + tol) {
+        why_.clear();
+        for (std::size_t i = 0; i <= k; ++i) {
+          const int o = order[i];
+          why_.emplace_back(o, Greatest(bound - tol, y[Idx(o)],
+                                        [bound, tol](double u) { return bound > u + tol; }));
+        }
+        return false;
       }
     }
     return true;
@@ -237,7 +315,56 @@ class Search {
     return true;
   }
 
-  bool DominatedByDead(int at, const double* y) const { return dead_[Idx(at)].Dominates(y); }
+  /// Why the order `first`, `second` from `at` fails (it does): the first visit late, or else
+  /// the second; the coordinate and the greatest slack there for which that part still fails.
+  std::pair<int, double> Late(int at, int first, int second, const double* y, double tol) const {
+    const double t1 = t_(at, first);
+    if (!(y[Idx(first)] - t1 >= tol))
+      return {first,
+              Greatest(t1 + tol, y[Idx(first)], [t1, tol](double u) { return u - t1 < tol; })};
+    const double t2 = t_(first, second);
+    return {second, Greatest(t1 + t2 + tol, y[Idx(second)],
+                             [t1, t2, tol](double u) { return !(u - t1 - t2 >= tol); })};
+  }
+
+  /// Records the coordinates a failed condition read, each with the greatest slack there for
+  /// which it still fails; returns false.
+  bool Why(std::initializer_list<std::pair<int, double>> reasons) {
+    why_.assign(reasons.begin(), reasons.end());
+    return false;
+  }
+
+  /// The greatest v found from `start` down in floating point for which `fails(v)` holds (a
+  /// monotone condition: it holds below any value where it holds), and at least `known`, where it
+  /// holds. `start` is the threshold in real arithmetic, so a few steps suffice (64 at most).
+  template <class Fails>
+  static double Greatest(double start, double known, Fails fails) {
+    double v = start;
+    for (int step = 0; step < 64 && v > known; ++step) {
+      if (fails(v)) return v;
+      v = std::nextafter(v, -std::numeric_limits<double>::infinity());
+    }
+    return known;
+  }
+
+  /// The greatest slack x'_j before a step of `a` whose result fl(x'_j - a) is at most `d`, and
+  /// at least `x` (which meets it).
+  static double Before(double d, double a, double x) {
+    return Greatest(d + a, x, [d, a](double v) { return v - a <= d; });
+  }
+
+  /// The child of `parent` at `l` is dead for every slack vector <= w (w >= the child's): so is
+  /// every state of `parent` whose child is, i.e. whose slack x' has fl(x'_j - a) <= w_j for
+  /// j != l (x'_l does not matter: the visit resets it). The greatest such x'_j, found from
+  /// w_j + a downwards in floating point, is at least the parent's own x_j, which meets it.
+  void Lift(const Frame& parent, int l, const double* w) {
+    const double a = t_(parent.at, l);
+    const double* x = &store_[parent.offset];
+    double* bound = &dead_bound_[parent.offset];
+    for (int j = 0; j < n_; ++j) {
+      if (j != l) bound[Idx(j)] = std::min(bound[Idx(j)], Before(w[Idx(j)], a, x[Idx(j)]));
+    }
+  }
 
   void Push(int at, int move, const double* x) {
     Frame f;
@@ -245,11 +372,14 @@ class Search {
     f.move = move;
     f.offset = store_.size();
     store_.insert(store_.end(), x, x + n_);
+    // No slack exceeds its deadline: r is the loosest bound a dead vector needs.
+    for (int j = 0; j < n_; ++j) dead_bound_.push_back(r_(j));
     for (int j = 0; j < n_; ++j) {
       if (j != at) f.children.push_back(j);
     }
     std::stable_sort(f.children.begin(), f.children.end(),
                      [x](int a, int b) { return x[a] < x[b]; });
+    on_path_[Idx(at)].push_back(frames_.size());
     frames_.push_back(std::move(f));
   }
 
@@ -260,8 +390,18 @@ class Search {
   const ProgressFn& progress_;
   std::vector<Frame> frames_;
   std::vector<double> store_;  ///< Slack vectors of the frames, flat.
+  /// Per frame, at its offset: the generalised dead vector so far, >= its slack vector; every
+  /// state at its position below it is dead once the frame's children are all explored.
+  std::vector<double> dead_bound_;
+  /// The last failed condition: the coordinates it read, each with the greatest child slack there
+  /// for which it still fails.
+  std::vector<std::pair<int, double>> why_;
+  /// Per position: the indices of the frames on the current path there, in path order.
+  std::vector<std::vector<std::size_t>> on_path_;
   std::vector<DeadSet> dead_;  ///< Per position: the dead slack vectors.
   std::vector<double> scratch_;
+  std::vector<int> order_;
+  std::vector<double> into_;
 };
 
 }  // namespace
