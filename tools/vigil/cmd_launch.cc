@@ -251,7 +251,12 @@ int Launch(const std::vector<std::string>& args) {
   }
   // Started once nothing can fail before the set's processes are reaped (its clients find it
   // whenever it comes up).
-  if (!own_server.argv.empty()) Spawn(own_server);
+  if (!own_server.argv.empty()) {
+    Spawn(own_server);
+    if (!WaitForDiscoveryServer(own_server.log, 10.0))
+      std::cerr << "vigil launch: the set's discovery server did not say it runs within 10 s ("
+                << LastLine(own_server.log) << "); starting the set anyway\n";
+  }
   const auto start = std::chrono::steady_clock::now();
   nlohmann::json procs = nlohmann::json::array();
   for (auto& c : children) {
@@ -330,9 +335,13 @@ int Launch(const std::vector<std::string>& args) {
   std::string final_reason;  // the final Clock's end reason, once seen
   // What the set costs while it steps: the children's CPU and context switches from Clock 0 to
   // the final Clock as this launcher sees them (its poll is 10 ms), and how long start-up took.
+  // The set's cost is read from /proc between the first Clock and the last one before the final
+  // Clock, while every process still runs (members exit at the final Clock, and an exited
+  // process's counts are gone), at most every 50 ms so that reading costs the set nothing.
   ProcessCost cost_at_start, cost_at_end;
+  std::uint64_t cost_first_step = 0, cost_last_step = 0;
+  Clock::time_point cost_read{};
   double startup_seconds = 0.0;
-  std::uint64_t final_step = 0;
   std::uint64_t seen_step = 0;  // Clocks seen so far: 0 .. seen_step - 1
   // Fast DDS never discovers a newcomer on the ports of a participant that died while the others
   // still keep it (until its lease expires): every restarted process gets ids no one had.
@@ -422,12 +431,18 @@ int Launch(const std::vector<std::string>& args) {
       seen_step = ck.step + 1;
       if (!started) {
         cost_at_start = CostOf(children);
+        cost_first_step = cost_last_step = ck.step;
+        cost_read = now;
         startup_seconds = std::chrono::duration<double>(now - start).count();
       }
       started = true;
-      if (ck.final) {
+      if (!ck.final && ck.step > cost_last_step &&
+          std::chrono::duration<double>(now - cost_read).count() >= 0.05) {
         cost_at_end = CostOf(children);
-        final_step = ck.step;
+        cost_last_step = ck.step;
+        cost_read = now;
+      }
+      if (ck.final) {
         final_reason = ck.end_reason;
         if (world == nullptr && world_done == Clock::time_point{}) world_done = now;
       }
@@ -586,13 +601,13 @@ int Launch(const std::vector<std::string>& args) {
                           static_cast<double>(cost_at_start.context_switches);
   const double wakeups =
       static_cast<double>(cost_at_end.voluntary) - static_cast<double>(cost_at_start.voluntary);
-  if (final_step > 0) {
+  const double cost_steps = static_cast<double>(cost_last_step - cost_first_step);
+  if (cost_steps > 0) {
     char line[200];
     std::snprintf(line, sizeof line,
                   "lock-step cost:   %.2f ms CPU and %.1f context switches per step over this "
                   "host's %zu processes; start-up %.2f s\n",
-                  1e3 * cpu / static_cast<double>(final_step),
-                  switches / static_cast<double>(final_step), children.size(), startup_seconds);
+                  1e3 * cpu / cost_steps, switches / cost_steps, children.size(), startup_seconds);
     std::cout << line;
   }
   if (!losses.empty()) std::cout << "processes lost and tolerated: " << losses.size() << "\n";
@@ -604,12 +619,12 @@ int Launch(const std::vector<std::string>& args) {
   summary["processes"] = children.size();
   summary["sensors_per_process"] = sim::SensorsPerProcess(spec);
   summary["sensors_per_process_automatic"] = spec.runtime.sensors_per_process == 0;
-  if (final_step > 0) {
-    const double steps = static_cast<double>(final_step);
+  if (cost_steps > 0) {
+    const double steps = cost_steps;
     summary["lockstep_cost"] = {{"cpu_ms_per_step", 1e3 * cpu / steps},
                                 {"context_switches_per_step", switches / steps},
                                 {"voluntary_switches_per_step", wakeups / steps},
-                                {"steps", final_step}};
+                                {"steps", cost_last_step - cost_first_step}};
   }
   summary["failed_process"] = first_failure;
   summary["interrupted"] = interrupted;

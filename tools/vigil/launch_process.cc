@@ -8,13 +8,17 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <set>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 #include "services/dds/dds_process.h"
 #include "sim/lockstep.h"
@@ -68,33 +72,59 @@ double CpuSecondsOf(pid_t pid) {
 }
 
 // Context switches of every thread of a process (/proc/PID/task/TID/status).
-void AddSwitchesOf(pid_t pid, ProcessCost* cost) {
+// The last counts read of every thread (by process and thread id) and of every process's CPU:
+// /proc counts switches per thread, and a thread that ended (Fast DDS starts and ends some) or a
+// process that exited takes its counts with it, so what was last read of it stays counted.
+struct Seen {
+  std::map<std::pair<pid_t, std::string>, std::pair<std::uint64_t, std::uint64_t>> threads;
+  std::map<pid_t, double> cpu;
+};
+Seen& SeenCounts() {
+  static Seen seen;
+  return seen;
+}
+
+void ReadSwitchesOf(pid_t pid) {
   std::error_code ec;
   for (const auto& task :
        std::filesystem::directory_iterator("/proc/" + std::to_string(pid) + "/task", ec)) {
     std::ifstream in(task.path() / "status");
     std::string key;
-    std::uint64_t value = 0;
+    std::uint64_t value = 0, voluntary = 0, involuntary = 0;
+    bool read = false;
     while (in >> key) {
       if (key == "voluntary_ctxt_switches:" && in >> value) {
-        cost->voluntary += value;
-        cost->context_switches += value;
+        voluntary = value, read = true;
       } else if (key == "nonvoluntary_ctxt_switches:" && in >> value) {
-        cost->context_switches += value;
+        involuntary = value;
       }
     }
+    if (read)
+      SeenCounts().threads[{pid, task.path().filename().string()}] = {voluntary, involuntary};
   }
 }
 
 }  // namespace
 
 ProcessCost CostOf(const std::vector<LaunchChild>& children) {
-  ProcessCost cost;
+  Seen& seen = SeenCounts();
+  std::set<pid_t> pids;
   for (const auto& c : children) {
-    if (!c.running || c.pid <= 0) continue;
-    cost.cpu_seconds += CpuSecondsOf(c.pid);
-    AddSwitchesOf(c.pid, &cost);
+    if (c.pid <= 0) continue;
+    pids.insert(c.pid);
+    if (!c.running) continue;
+    const double cpu = CpuSecondsOf(c.pid);
+    if (cpu > 0) seen.cpu[c.pid] = cpu;
+    ReadSwitchesOf(c.pid);
   }
+  ProcessCost cost;
+  for (const auto& [pid, cpu] : seen.cpu)
+    if (pids.count(pid)) cost.cpu_seconds += cpu;
+  for (const auto& [key, counts] : seen.threads)
+    if (pids.count(key.first)) {
+      cost.voluntary += counts.first;
+      cost.context_switches += counts.first + counts.second;
+    }
   return cost;
 }
 
@@ -166,6 +196,17 @@ LaunchChild OwnDiscoveryServer(int port, const std::string& log) {
   throw cli::UsageError(
       "this set needs a Discovery Server and fast-discovery-server is not installed (apt-get "
       "install fastdds-tools, or run bash deploy/setup.sh)");
+}
+
+bool WaitForDiscoveryServer(const std::string& log, double seconds) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  for (;;) {
+    std::ifstream in(log);
+    for (std::string line; std::getline(in, line);)
+      if (line.find("Server is running") != std::string::npos) return true;
+    if (std::chrono::steady_clock::now() >= until) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
 }
 
 std::string NewRunId() {

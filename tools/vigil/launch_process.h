@@ -70,6 +70,11 @@ inline constexpr std::size_t kInitialPeersRange = 64;
 /// 127.0.0.1:`port`, logging to `log`; its pid is set by Spawn. Throws cli::UsageError when the
 /// program is not installed.
 LaunchChild OwnDiscoveryServer(int port, const std::string& log);
+/// Waits at most `seconds` until the log of the server spawned from OwnDiscoveryServer says it is
+/// running; false if it did not. The set's processes start after it: a 101-process set whose
+/// clients came up before their server lost endpoints in the server ("has no associated
+/// participant. Skipping") and never started.
+bool WaitForDiscoveryServer(const std::string& log, double seconds);
 
 /// The addresses of --peers (comma-separated IPv4 addresses); a UsageError names a bad one.
 std::vector<std::string> ParsePeers(const std::string& text);
