@@ -295,6 +295,20 @@ std::vector<std::int16_t> Ids(const std::vector<fdds::DataRepresentationId_t>& r
   return ids;
 }
 
+// What discovery says of a remote writer or reader (WriterProxyData, ReaderProxyData) on topic t.
+template <typename ProxyData>
+Received::RemoteEndpoint RemoteOf(const ProxyData& d, int t, bool writer) {
+  const auto& q = d.m_qos;
+  return {PrefixText(d.guid().guidPrefix),
+          t,
+          writer,
+          d.typeName().to_string(),
+          q.m_reliability.kind,
+          q.m_durability.kind,
+          Ids(q.representation.m_value),
+          q.m_partition.size()};
+}
+
 bool HasXcdr1(const std::vector<fdds::DataRepresentationId_t>& r) {
   return r.empty() || std::find(r.begin(), r.end(), fdds::XCDR_DATA_REPRESENTATION) != r.end();
 }
@@ -400,18 +414,10 @@ class ParticipantListener : public fdds::DomainParticipantListener {
       if (info.status == S::REMOVED_WRITER) {
         impl_->writer_partition.erase(key);
       } else {
-        if (const int t = TopicIndexOf(info.info.topicName().to_string()); t >= 0) {
-          const auto& q = info.info.m_qos;
-          impl_->rx.remote_endpoints[key] = {PrefixText(info.info.guid().guidPrefix),
-                                             t,
-                                             true,
-                                             info.info.typeName().to_string(),
-                                             q.m_reliability.kind,
-                                             q.m_durability.kind,
-                                             Ids(q.representation.m_value),
-                                             names.size()};
-        }  // one partition, the writer's participant name; anything else fails the source
-           // check and names nobody
+        if (const int t = TopicIndexOf(info.info.topicName().to_string()); t >= 0)
+          impl_->rx.remote_endpoints[key] = RemoteOf(info.info, t, true);
+        // One partition, the writer's participant name; anything else fails the source check
+        // and names nobody.
         impl_->writer_partition[key] =
             names.size() == 1 ? names.front() : "(" + std::to_string(names.size()) + " partitions)";
         if (names.size() == 1)
@@ -429,15 +435,7 @@ class ParticipantListener : public fdds::DomainParticipantListener {
     const std::string key = GuidText(info.info.guid());
     impl_->rx.remote_endpoints.erase(key);
     if (info.status == S::REMOVED_READER) return;
-    const auto& q = info.info.m_qos;
-    impl_->rx.remote_endpoints[key] = {PrefixText(info.info.guid().guidPrefix),
-                                       t,
-                                       false,
-                                       info.info.typeName().to_string(),
-                                       q.m_reliability.kind,
-                                       q.m_durability.kind,
-                                       Ids(q.representation.m_value),
-                                       q.m_partition.size()};
+    impl_->rx.remote_endpoints[key] = RemoteOf(info.info, t, false);
   }
 
  private:

@@ -177,7 +177,11 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(SecondSet, ASecondWorldOnTheDomainIsRefusedAndTheRunningSetNeverNotices) {
   ScratchDir dir("second-world");
-  const int launcher = StartRunning(dir, 138, "60");
+  // Two scheduled pauses hold the running set for at least 16 s whatever its speed (601 steps
+  // once took 2 s, and the set had ended before the second world looked); a pause shorter than
+  // the step timeout is survived and leaves the recording as the in-process run's.
+  const std::string pauses = "100:sensor/1:pause:8,200:sensor/2:pause:8";
+  const int launcher = StartRunning(dir, 138, "60", " --fault " + pauses);
   ASSERT_NE(launcher, -1) << SetLogs(dir);
   const auto w =
       RunShell(std::string(VIGIL_BINARY_DIR) +
@@ -196,7 +200,8 @@ TEST(SecondSet, ASecondWorldOnTheDomainIsRefusedAndTheRunningSetNeverNotices) {
   EXPECT_EQ(LaunchExitCode(dir), 0);
   const auto out = ReadTextFile(dir.File("launch.out"));
   EXPECT_EQ(out.find("processes lost"), std::string::npos) << out;
-  EXPECT_TRUE(EqualsInProcessRun(dir.File("run.vrec"), kScenario, {"--mission-time", "60"}));
+  EXPECT_TRUE(EqualsInProcessRun(dir.File("run.vrec"), kScenario,
+                                 {"--mission-time", "60", "--fault", pauses}));
 }
 
 TEST(ExitCode, AKilledWorldEndsTheSetWithExitOneNamingTheWorld) {
