@@ -13,18 +13,31 @@ namespace vigil::test {
 
 inline std::string Chromium() { return "chromium --headless --no-sandbox --disable-gpu"; }
 
+/// Runs headless Chromium with `args` (a shell word list), bounded: a run that has not ended
+/// after 90 s is killed and tried once more. A loaded CI machine once kept one `--dump-dom`
+/// spinning until ctest's 600 s timeout (a virtual-time budget does not run out while a request
+/// is pending), which also slowed every other test by minutes.
+inline CommandResult RunChromium(const std::string& args) {
+  CommandResult r;
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    r = RunShell("timeout -k 5 90 " + Chromium() + " " + args);
+    if (r.exit_code != 124 && r.exit_code != 137) break;
+  }
+  return r;
+}
+
 /// The DOM of `url` after `ms` of virtual time (the page polls the server meanwhile).
 inline std::string PageDom(const std::string& url, int ms = 1500) {
-  return RunShell(Chromium() + " --virtual-time-budget=" + std::to_string(ms) + " --dump-dom '" +
-                  url + "' 2>/dev/null")
+  return RunChromium("--virtual-time-budget=" + std::to_string(ms) + " --dump-dom '" + url +
+                     "' 2>/dev/null")
       .out;
 }
 
 /// Saves a screenshot of `url` to `png`; true when the file was written.
 inline bool PageScreenshot(const std::string& url, const std::string& png, int ms = 1500) {
-  return RunShell(Chromium() + " --virtual-time-budget=" + std::to_string(ms) +
-                  " --window-size=1400,800 --screenshot='" + png + "' '" + url +
-                  "' > /dev/null 2>&1")
+  return RunChromium("--virtual-time-budget=" + std::to_string(ms) +
+                     " --window-size=1400,800 --screenshot='" + png + "' '" + url +
+                     "' > /dev/null 2>&1")
                  .exit_code == 0 &&
          !ReadTextFile(png).empty();
 }
