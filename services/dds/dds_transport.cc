@@ -3,6 +3,7 @@
 #include "services/dds/dds_transport.h"
 #include "services/dds/endpoints.h"
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <chrono>
@@ -15,6 +16,7 @@
 #include <thread>
 
 #include <fastdds/rtps/common/InstanceHandle.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
@@ -543,6 +545,19 @@ DdsTransport::DdsTransport(int domain, const std::string& name, const std::strin
   }
   for (const auto& [key, value] : security) qos.properties().properties().emplace_back(key, value);
   impl_->secure = !security.empty();
+  if (impl_->secure) {
+    // A secure participant talks UDP only: with shared memory as well, Fast DDS 2.9.1 left a pair
+    // of participants unauthenticated for good in most 11-process start-ups here (their
+    // handshake never completed); over UDP alone every one completed, at the same cost per step
+    // (docs/security.md, "Why secure sets do not use shared memory").
+    auto& user = qos.transport().user_transports;
+    const auto is_shm = [](const auto& d) {
+      return std::dynamic_pointer_cast<eprosima::fastdds::rtps::SharedMemTransportDescriptor>(d) !=
+             nullptr;
+    };
+    if (std::any_of(user.begin(), user.end(), [&](const auto& d) { return !is_shm(d); }))
+      user.erase(std::remove_if(user.begin(), user.end(), is_shm), user.end());
+  }
   impl_->participant_listener = std::make_unique<ParticipantListener>(impl_.get());
   impl_->participant =
       factory->create_participant(static_cast<fdds::DomainId_t>(domain), qos,
