@@ -83,6 +83,11 @@ class Lockstep {
   /// A member (re)joins at the next step boundary (a scheduled join, or a respawned process).
   /// Ignored for an active member. Returns false when `name` is not in the plan.
   bool RequestJoin(const std::string& name);
+  /// Members whose join was requested and that the next OpenStep admits (sorted): over DDS the
+  /// world first makes sure they and the active members matched (services/dds/join_handshake.h).
+  std::vector<std::string> JoinRequests() const {
+    return {join_requests_.begin(), join_requests_.end()};
+  }
 
   /// Opens the next step and returns its Clock: expected counts of the kept samples of the step
   /// before, who was dropped, who joins (with the agents' last states). `end` set => final.

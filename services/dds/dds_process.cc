@@ -16,6 +16,7 @@
 #include "services/convert/runtime_convert.h"
 #include "services/dds/dds_transport.h"
 #include "services/dds/endpoints.h"
+#include "services/dds/join_handshake.h"
 #include "services/io/input_error.h"
 #include "services/io/json_message.h"
 #include "services/io/recording.h"
@@ -60,15 +61,8 @@ std::string UnmatchedEndpoints(const DdsTransport& tr, const Received& rx, const
                                const std::set<std::string>& present, const sim::MissionSpec& spec,
                                const std::vector<std::string>& external) {
   std::map<std::string, Endpoints> all;
-  for (const auto& p : plan) {
-    if (!present.count(p.name)) continue;
-    auto e = EndpointsOf(p, spec);
-    if (std::find(external.begin(), external.end(), p.name) != external.end())
-      std::erase_if(e.subs, [](sim::Topic t) {
-        return t != sim::Topic::kClock && t != sim::Topic::kAgentCommand;
-      });
-    all[p.name] = std::move(e);
-  }
+  for (const auto& p : plan)
+    if (present.count(p.name)) all[p.name] = ExpectedOf(p, spec, external);
   const auto& mine = all[self];
   std::string missing;
   for (int i = 0; i < sim::kTopicCount; ++i) {
@@ -233,6 +227,11 @@ class WorldMembers {
     const auto b = bound_.find(name);
     return b == bound_.end() || b->second.origin != r->second.origin;
   }
+  /// The DDS identity `name` was admitted with ("" when none).
+  std::string OriginOf(const std::string& name) const {
+    const auto b = bound_.find(name);
+    return b == bound_.end() ? "" : b->second.origin;
+  }
   void Bind(const std::string& name, const ReadyNote& note) {
     bound_[name] = note;
     origins_[note.origin] = Identity{name, std::numeric_limits<std::uint64_t>::max()};
@@ -241,7 +240,7 @@ class WorldMembers {
   /// nothing it still sends counts, and members stop waiting for its acknowledgements.
   void Crashed(const std::string& name) {
     Retire(name);
-    tr_.PublishControl(ControlNote{run_id_, name, "lost", "fault: crash", "", 0});
+    tr_.PublishControl(ControlNote{run_id_, name, kLostEvent, "fault: crash", "", 0});
   }
   /// The writer of `e` is the member we admitted under its source name (or ourselves).
   bool Accepts(const sim::Envelope& e) const {
@@ -260,7 +259,7 @@ class WorldMembers {
           sched_.Report(*d);
     for (; notes_seen_ < rx.notes.size(); ++notes_seen_) {
       const auto& n = rx.notes[notes_seen_];
-      if (n.run_id != run_id_ || n.event != "died") continue;
+      if (n.run_id != run_id_ || n.event != kDiedEvent) continue;
       Note(n.participant + " died (" + n.detail + "); known " +
            PrintNumber(std::round(static_cast<double>(sim::WallNanos() - n.wall_ns) / 1e4) / 100) +
            " ms after");
@@ -300,7 +299,7 @@ class WorldMembers {
     Retire(name);
     Note("lost " + sched_.LossLog().back());
     // Members waiting for this member's acknowledgements stop waiting.
-    tr_.PublishControl(ControlNote{run_id_, name, "lost", why, "", 0});
+    tr_.PublishControl(ControlNote{run_id_, name, kLostEvent, why, "", 0});
   }
 
  private:
@@ -335,6 +334,79 @@ class WorldMembers {
   std::size_t notes_seen_ = 0;
   std::vector<std::pair<std::string, std::string>> losses_;
 };
+
+// The world's side of the join handshake (services/dds/join_handshake.h): before the step that
+// admits them opens, every requested joiner and the active members it exchanges samples with
+// answer that they matched each other, and the world's endpoints matched the joiner's. After
+// runtime.step_timeout the world goes on and names who did not answer.
+void AdmitJoiners(DdsTransport& tr, const sim::Lockstep& sched, const WorldMembers& members,
+                  const std::string& run_id, const sim::MissionSpec& spec,
+                  const std::vector<std::string>& external) {
+  const auto joiners = sched.JoinRequests();
+  if (joiners.empty()) return;
+  std::map<std::string, Endpoints> ep;
+  for (const auto& p : sched.plan()) ep[p.name] = ExpectedOf(p, spec, external);
+  const auto outside = [&](const std::string& n) {
+    return std::find(external.begin(), external.end(), n) != external.end();
+  };
+  struct Wanted {
+    std::string origin;
+    std::vector<std::string> named;  ///< active members that exchange samples with the joiner
+    std::set<std::string> due;       ///< who has not answered yet
+  };
+  std::map<std::string, Wanted> want;
+  for (const auto& x : joiners) {
+    Wanted w{members.OriginOf(x), {}, {}};
+    for (const auto& m : sched.Active())
+      if (m != x && !Between(ep[m], ep[x]).empty()) w.named.push_back(m);
+    for (const auto& m : w.named)
+      if (!outside(m)) w.due.insert(m);
+    if (!outside(x) && !w.named.empty()) w.due.insert(x);
+    want[x] = std::move(w);
+  }
+  std::size_t seen = 0;
+  tr.With([&](Received& rx) { seen = rx.notes.size(); });
+  const auto start = SteadyClock::now();
+  for (;;) {
+    for (const auto& [x, w] : want)
+      tr.PublishControl(
+          ControlNote{run_id, x, kJoiningEvent, JoiningDetail(w.origin, w.named), "", 0});
+    bool done = false;
+    tr.Wait(
+        [&](Received& rx) {
+          for (; seen < rx.notes.size(); ++seen) {
+            const auto& n = rx.notes[seen];
+            if (n.run_id != run_id || n.event != kMatchedEvent) continue;
+            for (auto& [x, w] : want)
+              if (n.detail == w.origin && members.OriginOf(n.participant) == n.origin)
+                w.due.erase(n.participant);
+          }
+          done = std::all_of(want.begin(), want.end(), [&](const auto& xw) {
+            return xw.second.due.empty() &&
+                   WorldMatched(tr, rx, ep.at("world"), ep.at(xw.first), xw.second.origin);
+          });
+          return done;
+        },
+        kReadyRepeat, &g_stop);
+    if (done) {
+      for (const auto& [x, w] : want)
+        spdlog::info("{} admitted after the join handshake ({} answered, {:.3g} ms)", x,
+                     w.named.empty() ? std::string("nobody to match")
+                                     : Joined(w.named) + (outside(x) ? "" : " and " + x),
+                     SecondsSince(start) * 1e3);
+      return;
+    }
+    if (g_stop) return;
+    if (SecondsSince(start) >= spec.runtime.step_timeout) {
+      for (const auto& [x, w] : want)
+        spdlog::warn(
+            "{} joins without the answers of: {} (not matched within {} s)", x,
+            w.due.empty() ? std::string("the world") : Joined({w.due.begin(), w.due.end()}),
+            PrintNumber(spec.runtime.step_timeout));
+      return;
+    }
+  }
+}
 
 }  // namespace
 
@@ -434,15 +506,22 @@ int RunWorld(const ProcessOptions& o, std::unique_ptr<DdsTransport>* holder) {
   std::size_t notes_at_take = 0;  // vigil/Control notes in the store when the last inbox was taken
   for (;;) {
     // Scheduled joins: hold the boundary until each is back (vigil launch starts it).
+    // The launcher restarts the process when it sees the Clock before; the "awaited" note
+    // (repeated) tells it too, should it have missed that Clock.
     for (const auto& n : sched.JoinsDue()) {
       bool back = false;
-      tr->Wait(
-          [&](Received& rx) {
-            back = members.Returned(rx, n);
-            if (back) members.Bind(n, rx.ready.at(n));
-            return back;
-          },
-          o.discovery_timeout, &g_stop);
+      const auto since = SteadyClock::now();
+      while (!back && !g_stop && SecondsSince(since) < o.discovery_timeout) {
+        tr->PublishControl(ControlNote{config.run_id, n, kAwaitedEvent,
+                                       std::to_string(opened ? k + 1 : 0), "", 0});
+        tr->Wait(
+            [&](Received& rx) {
+              back = members.Returned(rx, n);
+              if (back) members.Bind(n, rx.ready.at(n));
+              return back;
+            },
+            std::min(1.0, std::max(0.0, o.discovery_timeout - SecondsSince(since))), &g_stop);
+      }
       if (back)
         sched.RequestJoin(n);
       else if (!g_stop)
@@ -452,6 +531,7 @@ int RunWorld(const ProcessOptions& o, std::unique_ptr<DdsTransport>* holder) {
     }
     if (g_stop && !end) end = sim::EndReason::kInterrupted;
     if (opened && k + 1 > last && !end) end = sim::EndReason::kCompleted;
+    if (!end) AdmitJoiners(*tr, sched, members, config.run_id, spec, o.external);
     const sim::Clock clock = sched.OpenStep(end);
     k = clock.step;
     opened = true;
@@ -633,22 +713,26 @@ int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const Proce
   sim::ProcessHost host(self, false, sim::MakeComponents(*me, spec, writer.get()));
   const auto ep = EndpointsOf(*me, spec);
   tr->CreateEndpoints(ep.pubs, ep.subs);
-  tr->CreateControl(false, true);
-  std::set<std::string> present;
-  for (const auto& p : plan) present.insert(p.name);
+  tr->CreateControl(true, true);  // reads losses and joins, answers joins (join_handshake.h)
+  // A member of the start waits for every participant of the plan. A joiner finds only the
+  // members still in the run, so it waits for the world alone; the world's join handshake then
+  // holds the step that admits it until it and every active member have matched each other. A
+  // resumed logger reads transient-local: what it misses while matching, writers keep for it.
+  std::set<std::string> present{self, "world"};
+  if (!o.join)
+    for (const auto& p : plan) present.insert(p.name);
   if (!tr->Wait(
           [&](Received& rx) {
             return UnmatchedEndpoints(*tr, rx, self, plan, present, spec, o.external).empty();
           },
-          o.join || o.resume ? 2.0 : o.discovery_timeout, &g_stop)) {
+          o.resume ? 2.0 : o.discovery_timeout, &g_stop)) {
     if (g_stop) return 130;
-    // A joiner finds only the members still in the run: it goes on once its world matched.
     std::string unmatched, incompatible;
     tr->With([&](Received& rx) {
       unmatched = UnmatchedEndpoints(*tr, rx, self, plan, present, spec, o.external);
       incompatible = tr->Incompatible(rx);
     });
-    if (!(o.join || o.resume))
+    if (!o.resume)
       return Fail("endpoints did not match within " + PrintNumber(o.discovery_timeout) +
                       " s:" + unmatched +
                       (incompatible.empty() ? " (are all processes of the run started, on the "
@@ -656,6 +740,7 @@ int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const Proce
                                             : " Not as the protocol requires: " + incompatible),
                   1);
   }
+  JoinAnswers answers(self, config.run_id, plan, spec, o.external);
   sim::Envelope ready;
   ready.step = kReadyStep;
   ready.source = self;
@@ -703,6 +788,24 @@ int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const Proce
       }
       return !world_gone.empty();
     };
+    // Waits up to `seconds` for our Clock (or the world's departure), answering the world's join
+    // handshake meanwhile.
+    const auto wait_for_clock = [&](double seconds) {
+      const auto until = SteadyClock::now() + std::chrono::duration<double>(seconds);
+      for (;;) {
+        bool due = false, found = false;
+        tr->Wait(
+            [&](Received& rx) {
+              due = answers.Due(*tr, rx);
+              found = has_clock(rx);
+              return due || found;
+            },
+            std::max(0.0, std::chrono::duration<double>(until - SteadyClock::now()).count()),
+            &g_stop);
+        if (due) answers.Send(*tr);
+        if (found || g_stop || SteadyClock::now() >= until) return found;
+      }
+    };
     bool got = false;
     if (!started) {
       // Our writer matching the world's reader does not mean the world's reader has matched us
@@ -713,14 +816,14 @@ int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const Proce
       const auto until =
           SteadyClock::now() + std::chrono::duration<double>(o.discovery_timeout + clock_timeout);
       while (!got && !g_stop && SteadyClock::now() < until) {
-        got = tr->Wait(has_clock, kReadyRepeat, &g_stop);
+        got = wait_for_clock(kReadyRepeat);
         if (!got) {
           ready.wall_ns = sim::WallNanos();
           tr->Publish(ready);
         }
       }
     } else {
-      got = tr->Wait(has_clock, clock_timeout, &g_stop);
+      got = wait_for_clock(clock_timeout);
     }
     if (g_stop) return 130;
     if (dropped_me)

@@ -240,13 +240,15 @@ class ControlListener : public fdds::DataReaderListener {
       if (!info.valid_data) continue;
       {
         std::lock_guard<std::mutex> lock(impl_->mu);
-        // "died" notes come from the launcher, "lost" notes from the world.
+        // "died" notes come from the launcher, "matched" notes from the member they name,
+        // every other note from the world.
+        auto c = ControlFromIdl(sample);
         const auto w = impl_->writer_partition.find(WriterOf(info));
         const std::string from = w != impl_->writer_partition.end() && w->second == kLauncher
                                      ? std::string(kLauncher)
-                                     : std::string("world");
+                                 : c.event == kMatchedEvent ? c.participant
+                                                            : std::string("world");
         if (!impl_->Admit(WriterOf(info), from, "")) continue;
-        auto c = ControlFromIdl(sample);
         c.origin = OriginOf(info);
         if (c.origin != impl_->own_origin) impl_->rx.notes.push_back(std::move(c));
       }

@@ -14,6 +14,16 @@ Endpoints EndpointsOf(const sim::ProcessSpec& p, const sim::MissionSpec& spec) {
   return e;
 }
 
+Endpoints ExpectedOf(const sim::ProcessSpec& p, const sim::MissionSpec& spec,
+                     const std::vector<std::string>& external) {
+  auto e = EndpointsOf(p, spec);
+  if (std::find(external.begin(), external.end(), p.name) != external.end())
+    std::erase_if(e.subs, [](sim::Topic t) {
+      return t != sim::Topic::kClock && t != sim::Topic::kAgentCommand;
+    });
+  return e;
+}
+
 std::string SourceDisagreement(const sim::Envelope& e) {
   const std::string& src = e.source;
   auto agent_is = [&](std::uint32_t id) {
@@ -44,9 +54,9 @@ std::vector<security::AccessGrant> AccessGrants(const sim::MissionSpec& spec) {
     const auto e = EndpointsOf(p, spec);
     security::AccessGrant g{p.name, Paths(e.pubs), Paths(e.subs)};
     g.subscribe.push_back(kControlTopic);
+    g.publish.push_back(kControlTopic);  // the world's notes; a member's join answers
     if (p.role == sim::Role::kWorld) {
       g.publish.push_back(kConfigTopic);
-      g.publish.push_back(kControlTopic);
       g.subscribe.push_back(kConfigTopic);  // to see an older run on the domain
     } else {
       g.publish.push_back(TopicPath(sim::Topic::kStepDone));
@@ -55,7 +65,9 @@ std::vector<security::AccessGrant> AccessGrants(const sim::MissionSpec& spec) {
     grants.push_back(std::move(g));
   }
   // A launcher of part of a set (--only, without the world) learns the run's id from its config.
-  grants.push_back({kLauncher, {kControlTopic}, {TopicPath(sim::Topic::kClock), kConfigTopic}});
+  // It reads the world's "awaited" notes (a scheduled restart due now).
+  grants.push_back(
+      {kLauncher, {kControlTopic}, {TopicPath(sim::Topic::kClock), kConfigTopic, kControlTopic}});
   security::AccessGrant observer{kObserver, {}, {kConfigTopic, kControlTopic}};
   for (int i = 0; i < sim::kTopicCount; ++i)
     observer.subscribe.push_back(TopicPath(static_cast<sim::Topic>(i)));

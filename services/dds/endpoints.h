@@ -25,6 +25,11 @@ struct Endpoints {
   std::vector<sim::Topic> pubs, subs;
 };
 Endpoints EndpointsOf(const sim::ProcessSpec& p, const sim::MissionSpec& spec);
+/// EndpointsOf, but for a participant the user runs (`external` names, vigil launch --external)
+/// only the readers the protocol requires of it: Clock, and AgentCommand for a central agent.
+/// What other participants may count on matching (start-up and the join handshake).
+Endpoints ExpectedOf(const sim::ProcessSpec& p, const sim::MissionSpec& spec,
+                     const std::vector<std::string>& external);
 
 /// Why a sample's payload disagrees with its source stamp ("" when it agrees): a StepDone of
 /// another participant, an AgentState or SensorQuery of another agent. Readers drop such samples
@@ -39,7 +44,8 @@ inline constexpr const char* kObserver = "observer";  ///< reads every topic, wr
 /// world alone writes Clock, WorldState, MissionEvent and MissionConfig; the planner alone writes
 /// AgentCommand; agents write AgentState and SensorQuery; sensors write SensorReport; the logger
 /// and the observer only read; every member writes StepDone and reads Clock and MissionConfig;
-/// the world and the launcher write Control, the world and the members read it.
+/// every participant of the plan and the launcher write Control (the world its notes, a member
+/// its join answers, the launcher deaths), the plan and the launcher read it.
 std::vector<security::AccessGrant> AccessGrants(const sim::MissionSpec& spec);
 
 }  // namespace vigil::ddsbus

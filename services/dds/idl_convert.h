@@ -68,11 +68,17 @@ RunConfig ConfigFromIdl(const vigil_idl::MissionConfig& m);
 struct ControlNote {
   std::string run_id;
   std::string participant;
-  std::string event;  ///< "died" (launcher -> world), "lost" (world -> members)
+  std::string event;  ///< one of the k...Event names below
   std::string detail;
   std::string origin;        ///< GUID prefix of the writer (set on receipt)
   std::int64_t wall_ns = 0;  ///< when it happened (a kill: when it was sent); 0 = at publication
 };
+/// vigil/Control events (docs/protocol.md): who sends them, to whom.
+inline constexpr const char* kDiedEvent = "died";        ///< launcher -> world: a process died
+inline constexpr const char* kLostEvent = "lost";        ///< world -> members: a member was lost
+inline constexpr const char* kJoiningEvent = "joining";  ///< world -> members: match joiner X
+inline constexpr const char* kMatchedEvent = "matched";  ///< a member -> world: matched X
+inline constexpr const char* kAwaitedEvent = "awaited";  ///< world -> launcher: X is due now
 vigil_idl::Control ControlToIdl(const ControlNote& c);
 ControlNote ControlFromIdl(const vigil_idl::Control& d);
 

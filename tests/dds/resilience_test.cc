@@ -159,6 +159,14 @@ TEST_P(FaultTwinTest, AFaultedDdsRunRecordsWhatItsInProcessTwinRecords) {
   const auto rec = io::ReadRecording(dir.File("run.vrec"));
   EXPECT_FALSE(Events(rec, sim::EventKind::kParticipantLost).empty());
   EXPECT_FALSE(Events(rec, sim::EventKind::kParticipantJoined).empty());
+  // Each restarted process was admitted once it and the members it exchanges samples with had
+  // matched each other (the join handshake), not after a fixed wait.
+  const std::string world_log = ReadTextFile(dir.File("logs/world.log"));
+  for (const std::string who : {"sensor/4", "agent/2", "sensor/2", "agent/1"}) {
+    if (faults.find(who + ":restart") == std::string::npos) continue;
+    EXPECT_NE(world_log.find(who + " admitted after the join handshake"), std::string::npos)
+        << world_log;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -166,13 +174,11 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         std::make_tuple(std::string("central"),
                         std::string("100:agent/2:crash,130:sensor/4:crash,180:sensor/4:restart,"
-                                    "250:planner:crash,300:sensor/3:pause:1.5"),
+                                    "220:agent/2:restart,250:planner:crash,300:sensor/3:pause:1.5"),
                         136),
         std::make_tuple(std::string("decentralized"),
-                        // Agent restarts are left out of both schedules: over DDS, 2 runs in 5
-                        // lost the step after one (docs/runtime.md, "Known limits").
                         std::string("120:sensor/2:crash,150:agent/1:crash,200:sensor/2:restart,"
-                                    "320:agent/2:pause:1.5"),
+                                    "260:agent/1:restart,320:agent/2:pause:1.5"),
                         137)));
 
 TEST(SecondSet, ASecondWorldOnTheDomainIsRefusedAndTheRunningSetNeverNotices) {

@@ -241,7 +241,7 @@ int Launch(const std::vector<std::string>& args) {
     bus = std::make_unique<ddsbus::DdsTransport>(domain, ddsbus::kLauncher, profile, 0.0, -1,
                                                  security.PropertiesOf(ddsbus::kLauncher), peers);
     bus->CreateEndpoints({}, {sim::Topic::kClock});
-    bus->CreateControl(true, false);
+    bus->CreateControl(true, true);
     if (!world_here) bus->SubscribeConfig();
   } catch (const cli::UsageError&) {
     throw;
@@ -357,6 +357,20 @@ int Launch(const std::vector<std::string>& args) {
     std::swap(argv, c.argv);
     std::cerr << "vigil launch: " << reason << " " << c.name << " (pid " << c.pid << ")\n";
   };
+  // A scheduled restart or start, once: on the Clock before its step, or the world's note.
+  std::set<const sim::FaultSpec*> started_faults;
+  std::vector<const sim::FaultSpec*> awaited;
+  std::size_t notes_seen = 0;
+  auto start_scheduled = [&](const sim::FaultSpec& f) {
+    LaunchChild* c = find(f.participant);
+    if (c == nullptr || !started_faults.insert(&f).second) return;
+    if (c->running) {  // the crash's kill has not been reaped yet
+      int st = 0;
+      waitpid(c->pid, &st, 0);
+      c->running = false, c->status = st;
+    }
+    restart(*c, f.kind == sim::FaultKind::kStart ? "fault: start" : "fault: restart");
+  };
   for (;;) {
     int status = 0;
     pid_t pid;
@@ -372,8 +386,9 @@ int Launch(const std::vector<std::string>& args) {
         if (&c == world || world_done != Clock::time_point{}) continue;
         if (c.expected_exit) {
           if (c.killed_wall_ns != 0)  // a scheduled crash: the world learns when it happened
-            bus->PublishControl(ddsbus::ControlNote{
-                run_id, c.name, "died", "fault: crash, " + Describe(c), "", c.killed_wall_ns});
+            bus->PublishControl(ddsbus::ControlNote{run_id, c.name, ddsbus::kDiedEvent,
+                                                    "fault: crash, " + Describe(c), "",
+                                                    c.killed_wall_ns});
           c.killed_wall_ns = 0;
           continue;
         }
@@ -399,7 +414,8 @@ int Launch(const std::vector<std::string>& args) {
           continue;
         }
         // A death during the run: the world hears of it at once and goes on without it.
-        bus->PublishControl(ddsbus::ControlNote{run_id, c.name, "died", Describe(c), "", 0});
+        bus->PublishControl(
+            ddsbus::ControlNote{run_id, c.name, ddsbus::kDiedEvent, Describe(c), "", 0});
         losses.push_back(c.name + " (" + Describe(c) + ")");
         std::cerr << "vigil launch: " << c.name << " died (" << Describe(c)
                   << "); the set goes on without it\n";
@@ -428,6 +444,9 @@ int Launch(const std::vector<std::string>& args) {
               [](const sim::Clock& a, const sim::Clock& b) { return a.step < b.step; });
     for (const auto& ck : clocks) {
       if (ck.step < seen_step) continue;
+      if (ck.step > seen_step && started)
+        std::cerr << "vigil launch: Clocks " << seen_step << " to " << ck.step - 1
+                  << " did not reach this launcher\n";
       seen_step = ck.step + 1;
       if (!started) {
         cost_at_start = CostOf(children);
@@ -467,16 +486,26 @@ int Launch(const std::vector<std::string>& args) {
                     << PrintNumber(f.seconds) << " s\n";
         } else if ((f.kind == sim::FaultKind::kRestart || f.kind == sim::FaultKind::kStart) &&
                    f.step == ck.step + 1 && c->role != sim::Role::kLogger) {
-          // Started a step ahead: the world holds the boundary until it has joined.
-          if (c->running) {  // the crash's kill has not been reaped yet
-            int st = 0;
-            waitpid(c->pid, &st, 0);
-            c->running = false, c->status = st;
-          }
-          restart(*c, f.kind == sim::FaultKind::kStart ? "fault: start" : "fault: restart");
+          start_scheduled(f);  // a step ahead: the world holds the boundary until it has joined
         }
       }
     }
+    // The world holds a scheduled join's boundary and says so ("awaited", repeated): the start
+    // does not depend on this launcher having seen the Clock before it.
+    bus->With([&](ddsbus::Received& rx) {
+      for (; notes_seen < rx.notes.size(); ++notes_seen) {
+        const auto& n = rx.notes[notes_seen];
+        if (n.event != ddsbus::kAwaitedEvent || (!run_id.empty() && n.run_id != run_id)) continue;
+        for (const auto& f : spec.runtime.faults)
+          if ((f.kind == sim::FaultKind::kRestart || f.kind == sim::FaultKind::kStart) &&
+              f.participant == n.participant && std::to_string(f.step) == n.detail)
+            awaited.push_back(&f);
+      }
+    });
+    for (const auto* f : awaited)
+      if (LaunchChild* c = find(f->participant); c && c->role != sim::Role::kLogger)
+        start_scheduled(*f);
+    awaited.clear();
     // A logger's restart is not tied to a step: the world holds the clock until it is back.
     for (const auto& f : spec.runtime.faults)
       if (f.kind == sim::FaultKind::kRestart) {
