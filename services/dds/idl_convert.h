@@ -46,8 +46,10 @@ sim::Envelope FromIdl(const vigil_idl::PursuitBelief& m);
 
 /// MissionConfig.protocol_version of this build (2: Clock.dropped/joined/resume, vigil/Control;
 /// 3: every writer publishes in the partition named like its participant, readers check it;
-/// 4: topic 8, vigil/PursuitBelief, so Clock.expected and StepDone.published have 9 counts).
-inline constexpr std::uint32_t kProtocolVersion = 4;
+/// 4: topic 8, vigil/PursuitBelief, so Clock.expected and StepDone.published have 9 counts;
+/// 5: the join handshake, Control events "joining", "matched" and "awaited", members write
+/// vigil/Control).
+inline constexpr std::uint32_t kProtocolVersion = 5;
 
 /// The run's configuration as the world announces it (MissionConfig topic).
 struct RunConfig {

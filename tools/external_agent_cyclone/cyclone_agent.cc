@@ -1,6 +1,6 @@
 // vigil's external mobile agent on Eclipse Cyclone DDS (C API; types from idl/dds/vigil.idl by
 // Cyclone's idlc): it stands in for "agent/ID" in a central run, flies where the planner sends it
-// and keeps the lock-step of docs/protocol.md (protocol 4). Nothing of vigil and nothing of Fast
+// and keeps the lock-step of docs/protocol.md (protocol 5). Nothing of vigil and nothing of Fast
 // DDS is used: what it needs of the wire is in docs/protocol.md, "Other DDS implementations".
 //   usage: vigil_cyclone_agent --id ID [--domain N] [--timeout SECONDS]
 // --timeout (default 60): how long to wait for the MissionConfig, for the endpoints to match and
@@ -28,7 +28,8 @@ namespace {
 volatile std::sig_atomic_t g_stop = 0;
 void Stop(int) { g_stop = 1; }
 
-constexpr std::uint32_t kProtocol = 4;
+// 5 added the join handshake on vigil/Control, which external participants are not asked to answer.
+constexpr std::uint32_t kProtocol = 5;
 constexpr std::uint64_t kReadyStep = ~std::uint64_t{0};
 constexpr int kTopicCount = 9;  // Clock=0, StepDone=1, AgentState=2, AgentCommand=3, SensorQuery=4
 constexpr int kDone = 1, kState = 2, kCommand = 3, kQuery = 4;

@@ -53,7 +53,8 @@ enum {
   kStepDoneTopic = 1,
   kTopics = 9  // protocol 4: Clock, StepDone, ..., MissionEvent, PursuitBelief
 };
-const std::uint32_t kProtocol = 4;
+// 5 added the join handshake on vigil/Control, which external participants are not asked to answer.
+const std::uint32_t kProtocol = 5;
 
 // What the readers received, guarded by one mutex.
 struct Inbox {
