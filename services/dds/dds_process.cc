@@ -56,14 +56,13 @@ std::string Joined(const std::vector<std::string>& v) {
 // entries taking part now, self included), by participant name: for each topic, the members that
 // should read (write) it whose reader (writer) has not matched ours. An external participant is
 // held only to the readers the protocol requires of it. Called under the lock.
+// `expected`: ExpectedEndpoints of the plan.
 std::string UnmatchedEndpoints(const DdsTransport& tr, const Received& rx, const std::string& self,
-                               const std::vector<sim::ProcessSpec>& plan,
-                               const std::set<std::string>& present, const sim::MissionSpec& spec,
-                               const std::vector<std::string>& external) {
-  std::map<std::string, Endpoints> all;
-  for (const auto& p : plan)
-    if (present.count(p.name)) all[p.name] = ExpectedOf(p, spec, external);
-  const auto& mine = all[self];
+                               const std::map<std::string, Endpoints>& expected,
+                               const std::set<std::string>& present) {
+  const auto me = expected.find(self);
+  if (me == expected.end()) return " (" + self + " is not in the plan)";
+  const auto& mine = me->second;
   std::string missing;
   for (int i = 0; i < sim::kTopicCount; ++i) {
     const auto t = static_cast<sim::Topic>(i);
@@ -73,8 +72,9 @@ std::string UnmatchedEndpoints(const DdsTransport& tr, const Received& rx, const
         continue;
       const auto matched = rx.MatchedNames(t, readers);
       std::vector<std::string> absent;
-      for (const auto& [name, e] : all)
-        if (name != self && Has(readers ? e.subs : e.pubs, t) && !matched.count(name))
+      for (const auto& [name, e] : expected)
+        if (name != self && present.count(name) && Has(readers ? e.subs : e.pubs, t) &&
+            !matched.count(name))
           absent.push_back(name);
       if (!absent.empty())
         missing += std::string(" ") + sim::TopicName(t) + (readers ? " readers" : " writers") +
@@ -341,11 +341,10 @@ class WorldMembers {
 // runtime.step_timeout the world goes on and names who did not answer.
 void AdmitJoiners(DdsTransport& tr, const sim::Lockstep& sched, const WorldMembers& members,
                   const std::string& run_id, const sim::MissionSpec& spec,
+                  const std::map<std::string, Endpoints>& ep,
                   const std::vector<std::string>& external) {
   const auto joiners = sched.JoinRequests();
   if (joiners.empty()) return;
-  std::map<std::string, Endpoints> ep;
-  for (const auto& p : sched.plan()) ep[p.name] = ExpectedOf(p, spec, external);
   const auto outside = [&](const std::string& n) {
     return std::find(external.begin(), external.end(), n) != external.end();
   };
@@ -358,7 +357,7 @@ void AdmitJoiners(DdsTransport& tr, const sim::Lockstep& sched, const WorldMembe
   for (const auto& x : joiners) {
     Wanted w{members.OriginOf(x), {}, {}};
     for (const auto& m : sched.Active())
-      if (m != x && !Between(ep[m], ep[x]).empty()) w.named.push_back(m);
+      if (m != x && !Between(ep.at(m), ep.at(x)).empty()) w.named.push_back(m);
     for (const auto& m : w.named)
       if (!outside(m)) w.due.insert(m);
     if (!outside(x) && !w.named.empty()) w.due.insert(x);
@@ -437,6 +436,7 @@ int RunWorld(const ProcessOptions& o, std::unique_ptr<DdsTransport>* holder) {
   const auto ep = EndpointsOf(plan.front(), spec);
   tr->CreateEndpoints(ep.pubs, ep.subs);
   tr->CreateControl(true, true);
+  tr->CreateControl(false, true, ControlChannel::kReplies);
   tr->SubscribeConfig();
   RunConfig config;
   config.run_id = o.run_id.empty() ? NewRunId() : o.run_id;
@@ -450,6 +450,7 @@ int RunWorld(const ProcessOptions& o, std::unique_ptr<DdsTransport>* holder) {
 
   // Discovery: every member present at the start ready (its endpoints matched) and ours matched.
   // An older run on the domain wins: this world refuses to start, the running set never notices.
+  const auto expected = ExpectedEndpoints(plan, spec, o.external);
   std::set<std::string> present{self};
   for (const auto& n : sched.Active()) present.insert(n);
   std::string older;
@@ -468,7 +469,7 @@ int RunWorld(const ProcessOptions& o, std::unique_ptr<DdsTransport>* holder) {
         }
         for (const auto& m : sched.Active())
           if (!rx.ready.count(m)) return false;
-        return UnmatchedEndpoints(*tr, rx, self, plan, present, spec, o.external).empty();
+        return UnmatchedEndpoints(*tr, rx, self, expected, present).empty();
       },
       o.discovery_timeout, &g_stop);
   if (!older.empty())
@@ -482,7 +483,7 @@ int RunWorld(const ProcessOptions& o, std::unique_ptr<DdsTransport>* holder) {
     tr->With([&](Received& rx) {
       for (const auto& m : sched.Active())
         if (!rx.ready.count(m)) missing.push_back(m);
-      unmatched = UnmatchedEndpoints(*tr, rx, self, plan, present, spec, o.external);
+      unmatched = UnmatchedEndpoints(*tr, rx, self, expected, present);
       incompatible = tr->Incompatible(rx);
     });
     return Fail(
@@ -531,7 +532,7 @@ int RunWorld(const ProcessOptions& o, std::unique_ptr<DdsTransport>* holder) {
     }
     if (g_stop && !end) end = sim::EndReason::kInterrupted;
     if (opened && k + 1 > last && !end) end = sim::EndReason::kCompleted;
-    if (!end) AdmitJoiners(*tr, sched, members, config.run_id, spec, o.external);
+    if (!end) AdmitJoiners(*tr, sched, members, config.run_id, spec, expected, o.external);
     const sim::Clock clock = sched.OpenStep(end);
     k = clock.step;
     opened = true;
@@ -713,23 +714,25 @@ int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const Proce
   sim::ProcessHost host(self, false, sim::MakeComponents(*me, spec, writer.get()));
   const auto ep = EndpointsOf(*me, spec);
   tr->CreateEndpoints(ep.pubs, ep.subs);
-  tr->CreateControl(true, true);  // reads losses and joins, answers joins (join_handshake.h)
+  tr->CreateControl(false, true);                            // losses and joins
+  tr->CreateControl(true, false, ControlChannel::kReplies);  // join answers (join_handshake.h)
   // A member of the start waits for every participant of the plan. A joiner finds only the
   // members still in the run, so it waits for the world alone; the world's join handshake then
   // holds the step that admits it until it and every active member have matched each other. A
   // resumed logger reads transient-local: what it misses while matching, writers keep for it.
+  const auto expected = ExpectedEndpoints(plan, spec, o.external);
   std::set<std::string> present{self, "world"};
   if (!o.join)
     for (const auto& p : plan) present.insert(p.name);
   if (!tr->Wait(
           [&](Received& rx) {
-            return UnmatchedEndpoints(*tr, rx, self, plan, present, spec, o.external).empty();
+            return UnmatchedEndpoints(*tr, rx, self, expected, present).empty();
           },
           o.resume ? 2.0 : o.discovery_timeout, &g_stop)) {
     if (g_stop) return 130;
     std::string unmatched, incompatible;
     tr->With([&](Received& rx) {
-      unmatched = UnmatchedEndpoints(*tr, rx, self, plan, present, spec, o.external);
+      unmatched = UnmatchedEndpoints(*tr, rx, self, expected, present);
       incompatible = tr->Incompatible(rx);
     });
     if (!o.resume)
@@ -740,7 +743,7 @@ int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const Proce
                                             : " Not as the protocol requires: " + incompatible),
                   1);
   }
-  JoinAnswers answers(self, config.run_id, plan, spec, o.external);
+  JoinAnswers answers(self, config.run_id, expected);
   sim::Envelope ready;
   ready.step = kReadyStep;
   ready.source = self;

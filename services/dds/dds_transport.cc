@@ -66,9 +66,10 @@ struct DdsTransport::Impl {
   fdds::DataReader* config_reader = nullptr;
 
   std::string own_origin;
-  fdds::Topic* control_topic = nullptr;
-  fdds::DataWriter* control_writer = nullptr;
-  fdds::DataReader* control_reader = nullptr;
+  /// vigil/Control and vigil/ControlReply (ControlChannel), their writer and reader.
+  std::array<fdds::Topic*, 2> control_topic{};
+  std::array<fdds::DataWriter*, 2> control_writer{};
+  std::array<fdds::DataReader*, 2> control_reader{};
   std::unique_ptr<fdds::DomainParticipantListener> participant_listener;
   std::string reader_profile = "vigil_reader";
   /// The partition each remote writer publishes in, by writer GUID, from discovery (which runs
@@ -232,7 +233,8 @@ class ConfigListener : public fdds::DataReaderListener {
 
 class ControlListener : public fdds::DataReaderListener {
  public:
-  explicit ControlListener(DdsTransport::Impl* impl) : impl_(impl) {}
+  ControlListener(DdsTransport::Impl* impl, ControlChannel channel)
+      : impl_(impl), replies_(channel == ControlChannel::kReplies) {}
   void on_data_available(fdds::DataReader* reader) override {
     vigil_idl::Control sample;
     fdds::SampleInfo info;
@@ -240,15 +242,18 @@ class ControlListener : public fdds::DataReaderListener {
       if (!info.valid_data) continue;
       {
         std::lock_guard<std::mutex> lock(impl_->mu);
-        // "died" notes come from the launcher, "matched" notes from the member they name,
-        // every other note from the world.
+        // On vigil/Control "died" notes come from the launcher, every other note from the
+        // world; on vigil/ControlReply only "matched" answers, each from the member it names.
         auto c = ControlFromIdl(sample);
         const auto w = impl_->writer_partition.find(WriterOf(info));
-        const std::string from = w != impl_->writer_partition.end() && w->second == kLauncher
-                                     ? std::string(kLauncher)
-                                 : c.event == kMatchedEvent ? c.participant
-                                                            : std::string("world");
-        if (!impl_->Admit(WriterOf(info), from, "")) continue;
+        const bool launcher = w != impl_->writer_partition.end() && w->second == kLauncher;
+        const std::string from = replies_   ? c.participant
+                                 : launcher ? std::string(kLauncher)
+                                            : std::string("world");
+        const std::string why_not = replies_ && c.event != kMatchedEvent
+                                        ? "a '" + c.event + "' note on " + kControlReplyTopic
+                                        : "";
+        if (!impl_->Admit(WriterOf(info), from, why_not)) continue;
         c.origin = OriginOf(info);
         if (c.origin != impl_->own_origin) impl_->rx.notes.push_back(std::move(c));
       }
@@ -258,6 +263,7 @@ class ControlListener : public fdds::DataReaderListener {
 
  private:
   DdsTransport::Impl* impl_;
+  bool replies_;
 };
 
 fdds::TypeSupport TypeOf(sim::Topic t);
@@ -596,8 +602,10 @@ DdsTransport::DdsTransport(int domain, const std::string& name, const std::strin
                                                          fdds::TOPIC_QOS_DEFAULT);
   fdds::TypeSupport control_type(new vigil_idl::ControlPubSubType());
   control_type.register_type(impl_->participant);
-  impl_->control_topic = impl_->participant->create_topic(
-      kControlTopic, control_type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+  for (int c = 0; c < 2; ++c)
+    impl_->control_topic[c] =
+        impl_->participant->create_topic(c == 0 ? kControlTopic : kControlReplyTopic,
+                                         control_type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
   impl_->own_origin = PrefixText(impl_->participant->guid().guidPrefix);
 }
 
@@ -605,27 +613,32 @@ std::string DdsTransport::Origin() const { return impl_->own_origin; }
 
 void DdsTransport::SetReaderProfile(const std::string& profile) { impl_->reader_profile = profile; }
 
-void DdsTransport::CreateControl(bool write, bool read) {
-  if (write && impl_->control_writer == nullptr) {
-    impl_->control_writer = impl_->publisher->create_datawriter_with_profile(
-        impl_->control_topic, "vigil_control_writer");
-    if (impl_->control_writer == nullptr)
+void DdsTransport::CreateControl(bool write, bool read, ControlChannel channel) {
+  const int c = static_cast<int>(channel);
+  if (write && impl_->control_writer[c] == nullptr) {
+    impl_->control_writer[c] = impl_->publisher->create_datawriter_with_profile(
+        impl_->control_topic[c], "vigil_control_writer");
+    if (impl_->control_writer[c] == nullptr)
       throw std::runtime_error("profile lacks 'vigil_control_writer'");
   }
-  if (read && impl_->control_reader == nullptr) {
-    auto l = std::make_unique<ControlListener>(impl_.get());
-    impl_->control_reader = impl_->subscriber->create_datareader_with_profile(
-        impl_->control_topic, "vigil_control_reader", l.get());
-    if (impl_->control_reader == nullptr)
+  if (read && impl_->control_reader[c] == nullptr) {
+    auto l = std::make_unique<ControlListener>(impl_.get(), channel);
+    impl_->control_reader[c] = impl_->subscriber->create_datareader_with_profile(
+        impl_->control_topic[c], "vigil_control_reader", l.get());
+    if (impl_->control_reader[c] == nullptr)
       throw std::runtime_error("profile lacks 'vigil_control_reader'");
     impl_->listeners.push_back(std::move(l));
   }
 }
 
-void DdsTransport::PublishControl(const ControlNote& note) {
-  if (impl_->control_writer == nullptr) throw std::logic_error("no vigil/Control writer");
+void DdsTransport::PublishControl(const ControlNote& note, ControlChannel channel) {
+  auto* w = impl_->control_writer[static_cast<int>(channel)];
+  if (w == nullptr)
+    throw std::logic_error(
+        std::string("no ") +
+        (channel == ControlChannel::kNotes ? kControlTopic : kControlReplyTopic) + " writer");
   auto d = ControlToIdl(note);
-  impl_->control_writer->write(&d);
+  w->write(&d);
 }
 
 DdsTransport::~DdsTransport() {

@@ -102,9 +102,10 @@ class DdsTransport {
   /// Reader of the transient-local MissionConfig (members) or its writer (the world).
   void SubscribeConfig();
   void PublishConfig(const RunConfig& config, const sim::MissionSpec& spec);
-  /// vigil/Control: a writer (launcher, world) and/or a reader (world, members).
-  void CreateControl(bool write, bool read);
-  void PublishControl(const ControlNote& note);
+  /// vigil/Control: a writer (launcher, world) and/or a reader (world, members, launcher);
+  /// vigil/ControlReply (`channel` kReplies): the members' answers, read by the world alone.
+  void CreateControl(bool write, bool read, ControlChannel channel = ControlChannel::kNotes);
+  void PublishControl(const ControlNote& note, ControlChannel channel = ControlChannel::kNotes);
   /// This participant's own identity (GUID prefix), as others see it in Envelope::origin.
   std::string Origin() const;
 

@@ -24,6 +24,14 @@ Endpoints ExpectedOf(const sim::ProcessSpec& p, const sim::MissionSpec& spec,
   return e;
 }
 
+std::map<std::string, Endpoints> ExpectedEndpoints(const std::vector<sim::ProcessSpec>& plan,
+                                                   const sim::MissionSpec& spec,
+                                                   const std::vector<std::string>& external) {
+  std::map<std::string, Endpoints> all;
+  for (const auto& p : plan) all[p.name] = ExpectedOf(p, spec, external);
+  return all;
+}
+
 std::string SourceDisagreement(const sim::Envelope& e) {
   const std::string& src = e.source;
   auto agent_is = [&](std::uint32_t id) {
@@ -54,11 +62,13 @@ std::vector<security::AccessGrant> AccessGrants(const sim::MissionSpec& spec) {
     const auto e = EndpointsOf(p, spec);
     security::AccessGrant g{p.name, Paths(e.pubs), Paths(e.subs)};
     g.subscribe.push_back(kControlTopic);
-    g.publish.push_back(kControlTopic);  // the world's notes; a member's join answers
     if (p.role == sim::Role::kWorld) {
       g.publish.push_back(kConfigTopic);
+      g.publish.push_back(kControlTopic);
+      g.subscribe.push_back(kControlReplyTopic);
       g.subscribe.push_back(kConfigTopic);  // to see an older run on the domain
     } else {
+      g.publish.push_back(kControlReplyTopic);  // its join answers
       g.publish.push_back(TopicPath(sim::Topic::kStepDone));
       g.subscribe.push_back(kConfigTopic);
     }

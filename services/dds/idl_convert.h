@@ -47,8 +47,8 @@ sim::Envelope FromIdl(const vigil_idl::PursuitBelief& m);
 /// MissionConfig.protocol_version of this build (2: Clock.dropped/joined/resume, vigil/Control;
 /// 3: every writer publishes in the partition named like its participant, readers check it;
 /// 4: topic 8, vigil/PursuitBelief, so Clock.expected and StepDone.published have 9 counts;
-/// 5: the join handshake, Control events "joining", "matched" and "awaited", members write
-/// vigil/Control).
+/// 5: the join handshake, Control events "joining", "matched" and "awaited", and the members'
+/// topic vigil/ControlReply).
 inline constexpr std::uint32_t kProtocolVersion = 5;
 
 /// The run's configuration as the world announces it (MissionConfig topic).
@@ -75,11 +75,14 @@ struct ControlNote {
   std::string origin;        ///< GUID prefix of the writer (set on receipt)
   std::int64_t wall_ns = 0;  ///< when it happened (a kill: when it was sent); 0 = at publication
 };
+/// Which topic a Control sample travels on: vigil/Control (the world's and the launcher's notes)
+/// or vigil/ControlReply (the members' answers, read by the world alone).
+enum class ControlChannel { kNotes = 0, kReplies = 1 };
 /// vigil/Control events (docs/protocol.md): who sends them, to whom.
 inline constexpr const char* kDiedEvent = "died";        ///< launcher -> world: a process died
 inline constexpr const char* kLostEvent = "lost";        ///< world -> members: a member was lost
 inline constexpr const char* kJoiningEvent = "joining";  ///< world -> members: match joiner X
-inline constexpr const char* kMatchedEvent = "matched";  ///< a member -> world: matched X
+inline constexpr const char* kMatchedEvent = "matched";  ///< member -> world (reply): matched X
 inline constexpr const char* kAwaitedEvent = "awaited";  ///< world -> launcher: X is due now
 vigil_idl::Control ControlToIdl(const ControlNote& c);
 ControlNote ControlFromIdl(const vigil_idl::Control& d);

@@ -52,11 +52,9 @@ bool ParseJoiningDetail(const std::string& detail, std::string* origin,
   return true;
 }
 
-JoinAnswers::JoinAnswers(std::string self, std::string run_id, std::vector<sim::ProcessSpec> plan,
-                         const sim::MissionSpec& spec, std::vector<std::string> external)
-    : self_(std::move(self)), run_id_(std::move(run_id)) {
-  for (const auto& p : plan) endpoints_[p.name] = ExpectedOf(p, spec, external);
-}
+JoinAnswers::JoinAnswers(std::string self, std::string run_id,
+                         std::map<std::string, Endpoints> expected)
+    : self_(std::move(self)), run_id_(std::move(run_id)), endpoints_(std::move(expected)) {}
 
 const Endpoints* JoinAnswers::Of(const std::string& name) const {
   const auto it = endpoints_.find(name);
@@ -111,7 +109,8 @@ bool JoinAnswers::Due(const DdsTransport& tr, const Received& rx) {
 
 void JoinAnswers::Send(DdsTransport& tr) {
   for (const auto& origin : due_)
-    tr.PublishControl(ControlNote{run_id_, self_, kMatchedEvent, origin, "", 0});
+    tr.PublishControl(ControlNote{run_id_, self_, kMatchedEvent, origin, "", 0},
+                      ControlChannel::kReplies);
   due_.clear();
 }
 

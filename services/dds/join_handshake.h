@@ -8,13 +8,14 @@
 /// matched yet; a volatile reader never gets either sample back. A joiner that only waits for
 /// its own side (or for a fixed time) can miss a live member's first sample to it and be lost.
 ///
-/// The handshake, on vigil/Control (docs/protocol.md, "Joining a running set"):
+/// The handshake, on vigil/Control and vigil/ControlReply (docs/protocol.md, "Joining a running
+/// set"):
 /// 1. the world, holding the step boundary that admits joiner X, publishes a "joining" note
 ///    naming X, X's DDS identity (the GUID prefix of its ready announcement) and the members it
 ///    must match, and repeats it every kReadyRepeat;
-/// 2. each of those members answers "matched" once its writers matched X's readers and its
-///    readers matched X's writers on every topic one writes and the other reads; X answers once
-///    its endpoints matched those of every named member;
+/// 2. each of those members answers "matched" (on vigil/ControlReply, which only the world reads)
+///    once its writers matched X's readers and its readers matched X's writers on every topic one
+///    writes and the other reads; X answers once its endpoints matched every named member's;
 /// 3. the world opens the step whose Clock names X in `joined` when everyone answered and its own
 ///    endpoints matched X's, or after a bound (it then says who did not answer).
 /// Answers are idempotent: a member answers every repeat it can, so a lost answer costs one
@@ -48,14 +49,14 @@ bool ParseJoiningDetail(const std::string& detail, std::string* origin,
 /// (or, for the joiner itself, once it matched every member named).
 class JoinAnswers {
  public:
-  JoinAnswers(std::string self, std::string run_id, std::vector<sim::ProcessSpec> plan,
-              const sim::MissionSpec& spec, std::vector<std::string> external);
+  /// `expected`: ExpectedEndpoints of the run's plan.
+  JoinAnswers(std::string self, std::string run_id, std::map<std::string, Endpoints> expected);
 
   /// Reads the notes that arrived since the last call and checks the joiners not yet answered
   /// for the latest note. Call under the transport's lock (it calls nothing of Fast DDS); true
   /// when answers are due (then call Send outside the lock).
   bool Due(const DdsTransport& tr, const Received& rx);
-  /// Publishes the due answers on vigil/Control.
+  /// Publishes the due answers on vigil/ControlReply.
   void Send(DdsTransport& tr);
 
  private:
