@@ -535,13 +535,18 @@ DdsTransport::DdsTransport(int domain, const std::string& name, const std::strin
   qos.name(name);
   if (lease_seconds > 0) {
     // A paused process must outlive its pause: the lease follows runtime.step_timeout. The
-    // announcement stays the profile's 0.5 s: announcing every quarter of the lease (3 s) cut a
-    // 27-process set's CPU per step by a quarter, but a restarted member then went on (after its
-    // 2 s joiner wait) before an agent had matched it, missed a SensorQuery and was lost (1 of 4
-    // rehearsals).
-    const auto ns = static_cast<std::int64_t>(lease_seconds * 1e9);
-    qos.wire_protocol().builtin.discovery_config.leaseDuration = eprosima::fastrtps::Duration_t(
-        static_cast<std::int32_t>(ns / 1000000000), static_cast<std::uint32_t>(ns % 1000000000));
+    // announcement follows the lease (a quarter of it, as the profile's 0.5 s of 2 s): every
+    // announcement goes to every port of the initial-peer range and to every participant, so at
+    // 27 processes the profile's 0.5 s cost a quarter of the set's CPU per step. (A restarted
+    // member's slower discovery once lost it; the join handshake now waits for it.)
+    const auto duration = [](double seconds) {
+      const auto ns = static_cast<std::int64_t>(seconds * 1e9);
+      return eprosima::fastrtps::Duration_t(static_cast<std::int32_t>(ns / 1000000000),
+                                            static_cast<std::uint32_t>(ns % 1000000000));
+    };
+    auto& discovery = qos.wire_protocol().builtin.discovery_config;
+    discovery.leaseDuration = duration(lease_seconds);
+    discovery.leaseDuration_announcementperiod = duration(lease_seconds / 4);
   }
   if (participant_id >= 0) qos.wire_protocol().participant_id = participant_id;
   for (const auto& peer : initial_peers) {
