@@ -259,18 +259,12 @@ int Launch(const std::vector<std::string>& args) {
   }
   const auto start = std::chrono::steady_clock::now();
   nlohmann::json procs = nlohmann::json::array();
-  for (auto& c : children) {
-    if (late.count(c.name)) continue;
-    Spawn(c);
-    // A secure set's participants start a quarter second apart: every pair does a handshake,
-    // and with all starting at once Fast DDS 2.9.1 left pairs unauthenticated more often
-    // (docs/security.md).
-    if (security.enabled) std::this_thread::sleep_for(std::chrono::milliseconds(250));
-    procs.push_back(
-        {{"name", c.name}, {"pid", c.pid}, {"command", CommandLine(c.argv)}, {"log", c.log}});
-  }
   LaunchChild viewer;  // not part of the set: the world never waits for it
-  if (view_port > 0) {
+  // The viewer starts right after the world, and the members once it observes the run (or after
+  // a bound): a set can be over in a few seconds, before a late viewer (a secure one has a
+  // handshake to do with the world) saw anything of it.
+  const auto start_viewer = [&] {
+    if (view_port <= 0 || viewer.pid > 0) return;
     viewer.name = "view";
     viewer.argv = {ExeDir() + "/vigil",
                    "view",
@@ -288,7 +282,25 @@ int Launch(const std::vector<std::string>& args) {
     Spawn(viewer);
     std::cerr << "vigil launch: the set's view: http://127.0.0.1:" << view_port << "/ (log "
               << viewer.log << ")\n";
+    // Bounded well inside the world's discovery timeout, which runs from the world's start.
+    const double bound = std::min(10.0, discovery_timeout / 3);
+    if (world_here && !WaitForLogLine(viewer.log, "observing run", bound))
+      std::cerr << "vigil launch: the view did not observe the run within " << PrintNumber(bound)
+                << " s (" << LastLine(viewer.log) << "); starting the set anyway\n";
+  };
+  if (!world_here) start_viewer();
+  for (auto& c : children) {
+    if (late.count(c.name)) continue;
+    if (c.role != sim::Role::kWorld) start_viewer();
+    Spawn(c);
+    // A secure set's participants start a quarter second apart: every pair does a handshake,
+    // and with all starting at once Fast DDS 2.9.1 left pairs unauthenticated more often
+    // (docs/security.md).
+    if (security.enabled) std::this_thread::sleep_for(std::chrono::milliseconds(250));
+    procs.push_back(
+        {{"name", c.name}, {"pid", c.pid}, {"command", CommandLine(c.argv)}, {"log", c.log}});
   }
+  start_viewer();  // a set of late starters only
   out::WriteJson(out_dir + "/processes.json", {{"processes", procs}, {"launcher_pid", getpid()}});
   std::cerr << "vigil launch: " << procs.size() << " processes on domain " << domain << " (logs in "
             << out_dir << "/logs)";

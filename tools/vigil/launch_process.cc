@@ -198,15 +198,19 @@ LaunchChild OwnDiscoveryServer(int port, const std::string& log) {
       "install fastdds-tools, or run bash deploy/setup.sh)");
 }
 
-bool WaitForDiscoveryServer(const std::string& log, double seconds) {
+bool WaitForLogLine(const std::string& log, const std::string& text, double seconds) {
   const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   for (;;) {
     std::ifstream in(log);
     for (std::string line; std::getline(in, line);)
-      if (line.find("Server is running") != std::string::npos) return true;
+      if (line.find(text) != std::string::npos) return true;
     if (std::chrono::steady_clock::now() >= until) return false;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
+}
+
+bool WaitForDiscoveryServer(const std::string& log, double seconds) {
+  return WaitForLogLine(log, "Server is running", seconds);
 }
 
 std::string NewRunId() {

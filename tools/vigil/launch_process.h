@@ -75,6 +75,8 @@ LaunchChild OwnDiscoveryServer(int port, const std::string& log);
 /// clients came up before their server lost endpoints in the server ("has no associated
 /// participant. Skipping") and never started.
 bool WaitForDiscoveryServer(const std::string& log, double seconds);
+/// Waits at most `seconds` until the file `log` has a line containing `text`; false if not.
+bool WaitForLogLine(const std::string& log, const std::string& text, double seconds);
 
 /// The addresses of --peers (comma-separated IPv4 addresses); a UsageError names a bad one.
 std::vector<std::string> ParsePeers(const std::string& text);
