@@ -58,6 +58,34 @@ INSTANTIATE_TEST_SUITE_P(Variants, ProcessSetTest,
                          ::testing::Values(std::make_pair(std::string("central"), 121),
                                            std::make_pair(std::string("decentralized"), 122)));
 
+// Above 32 participants on one host a plain set runs its own Discovery Server, with a profile
+// (4 MB UDP socket buffers) written beside its log: a 33-process set (28 stationary agents, one
+// per process, and the shipped team's two UAVs) starts, and records what one process records.
+TEST(BigSet, AboveThirtyTwoParticipantsItRunsItsOwnDiscoveryServerAndRecordsTheInProcessRun) {
+  test::ScratchDir dir("dds-big");
+  auto sc = nlohmann::json::parse(test::ReadTextFile(test::SourcePath(kScenario)));
+  sc["stationary"] = nlohmann::json::array();
+  for (int i = 0; i < 28; ++i)
+    sc["stationary"].push_back({{"id", i + 1},
+                                {"name", "s" + std::to_string(i + 1)},
+                                {"position", {{"x", 10 + 16 * (i % 6)}, {"y", 10 + 16 * (i / 6)}}},
+                                {"deadline", 400}});
+  sc["runtime"]["sensors_per_process"] = 1;  // the launcher would pack them otherwise
+  const std::string scenario = dir.File("big.json");
+  test::WriteTextFile(scenario, sc.dump(1));
+  const auto r = Launch(dir, 161, "central", "5", scenario);
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err << SetLogs(dir);
+  EXPECT_NE(r.err.find("the set's own"), std::string::npos) << r.err;
+  EXPECT_NE(test::ReadTextFile(dir.File("logs/discovery_server.log")).find("SERVER"),
+            std::string::npos);
+  EXPECT_NE(test::ReadTextFile(dir.File("logs/discovery_server.xml")).find("4194304"),
+            std::string::npos);
+  const auto manifest = nlohmann::json::parse(test::ReadTextFile(dir.File("manifest.json")));
+  EXPECT_EQ(manifest["processes"].size(), 33u);
+  EXPECT_TRUE(EqualsInProcessRun(dir.File("run.vrec"), scenario,
+                                 {"--variant", "central", "--mission-time", "5"}));
+}
+
 // The pursuit mission (intruder in the world, detections in the sensors, Algorithm 3.7 in the
 // planner) flown by the same process set, with the same samples as in one process.
 TEST(PursuitOverDds, TheProcessSetFliesThePursuitMissionAsOneProcessWould) {

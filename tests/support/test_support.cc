@@ -15,6 +15,7 @@
 namespace vigil::test {
 
 std::string SourcePath(const std::string& relative) {
+  if (!relative.empty() && relative.front() == '/') return relative;  // already absolute
   return std::string(VIGIL_SOURCE_DIR) + "/" + relative;
 }
 

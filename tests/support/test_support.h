@@ -8,7 +8,8 @@
 
 namespace vigil::test {
 
-/// Absolute path of `relative` inside the source tree, e.g. SourcePath("sim/scenarios/x.json").
+/// Absolute path of `relative` inside the source tree, e.g. SourcePath("sim/scenarios/x.json");
+/// an absolute path (a scenario written into a ScratchDir) is returned as it is.
 std::string SourcePath(const std::string& relative);
 
 /// A fresh directory under the build tree, removed when the object dies.
