@@ -17,11 +17,6 @@
       <transport_descriptor>
         <transport_id>vigil_udp</transport_id>
         <type>UDPv4</type>
-        <!-- 4 MB socket buffers (the kernel caps them at net.core.rmem_max/wmem_max): with the
-             default ~208 kB a 51-process start-up dropped ~4 700 discovery datagrams, none with
-             these (docs/runtime.md, "Cost and scale"). -->
-        <sendBufferSize>4194304</sendBufferSize>
-        <receiveBufferSize>4194304</receiveBufferSize>
         <!-- with --peers: every participant id of each host is tried (the default is 4) -->
         <maxInitialPeersRange>64</maxInitialPeersRange>
       </transport_descriptor>

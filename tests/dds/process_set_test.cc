@@ -58,9 +58,9 @@ INSTANTIATE_TEST_SUITE_P(Variants, ProcessSetTest,
                          ::testing::Values(std::make_pair(std::string("central"), 121),
                                            std::make_pair(std::string("decentralized"), 122)));
 
-// Above 32 participants on one host a plain set runs its own Discovery Server, with a profile
-// (4 MB UDP socket buffers) written beside its log: a 33-process set (28 stationary agents, one
-// per process, and the shipped team's two UAVs) starts, and records what one process records.
+// Above 32 participants on one host a plain set runs its own Discovery Server: a 33-process set
+// (28 stationary agents, one per process, and the shipped team's two UAVs) starts, and records
+// what one process records.
 TEST(BigSet, AboveThirtyTwoParticipantsItRunsItsOwnDiscoveryServerAndRecordsTheInProcessRun) {
   test::ScratchDir dir("dds-big");
   auto sc = nlohmann::json::parse(test::ReadTextFile(test::SourcePath(kScenario)));
@@ -77,8 +77,6 @@ TEST(BigSet, AboveThirtyTwoParticipantsItRunsItsOwnDiscoveryServerAndRecordsTheI
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err << SetLogs(dir);
   EXPECT_NE(r.err.find("the set's own"), std::string::npos) << r.err;
   EXPECT_NE(test::ReadTextFile(dir.File("logs/discovery_server.log")).find("SERVER"),
-            std::string::npos);
-  EXPECT_NE(test::ReadTextFile(dir.File("logs/discovery_server.xml")).find("4194304"),
             std::string::npos);
   const auto manifest = nlohmann::json::parse(test::ReadTextFile(dir.File("manifest.json")));
   EXPECT_EQ(manifest["processes"].size(), 33u);

@@ -23,7 +23,6 @@
 #include "services/dds/dds_process.h"
 #include "sim/lockstep.h"
 #include "tools/common/cli.h"
-#include "tools/common/output.h"
 
 namespace vigil::cmd {
 
@@ -180,49 +179,17 @@ std::vector<std::string> RejoinArgv(const LaunchChild& c) {
   return argv;
 }
 
-namespace {
-
-// The server's Fast DDS profile: a SERVER (id 0's GUID prefix, as `-i 0` gives) on 127.0.0.1:port
-// over UDP with 4 MB socket buffers. Every client sends its discovery traffic to this one socket:
-// with the default buffers (~208 kB) a 51-process start-up dropped ~4 700 datagrams at it and a
-// 101-process one ~40 000, and the server then never relayed endpoints whose participant's
-// announcement was among them ("has no associated participant. Skipping", docs/runtime.md).
-std::string ServerProfile(int port) {
-  const std::string buffers =
-      "<sendBufferSize>4194304</sendBufferSize><receiveBufferSize>4194304</receiveBufferSize>";
-  return "<?xml version=\"1.0\" encoding=\"UTF-8\" ?>\n"
-         "<!-- written by vigil launch for the set's own Discovery Server -->\n"
-         "<dds xmlns=\"http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles\"><profiles>\n"
-         "<transport_descriptors><transport_descriptor><transport_id>server_udp</transport_id>"
-         "<type>UDPv4</type>" +
-         buffers +
-         "</transport_descriptor></transport_descriptors>\n"
-         "<participant profile_name=\"vigil_discovery_server\" is_default_profile=\"true\"><rtps>"
-         "<prefix>44.53.00.5f.45.50.52.4f.53.49.4d.41</prefix><builtin><discovery_config>"
-         "<discoveryProtocol>SERVER</discoveryProtocol></discovery_config>"
-         "<metatrafficUnicastLocatorList><locator><udpv4><address>127.0.0.1</address><port>" +
-         std::to_string(port) +
-         "</port></udpv4></locator></metatrafficUnicastLocatorList></builtin>"
-         "<userTransports><transport_id>server_udp</transport_id></userTransports>"
-         "<useBuiltinTransports>false</useBuiltinTransports></rtps></participant>\n"
-         "</profiles></dds>\n";
-}
-
-}  // namespace
-
 LaunchChild OwnDiscoveryServer(int port, const std::string& log) {
   LaunchChild c;
   c.name = "discovery server";
   c.log = log;
-  const std::string profile = log.substr(0, log.rfind('.')) + ".xml";
   const char* path = std::getenv("PATH");
   std::stringstream dirs(path == nullptr ? "/usr/bin" : path);
   std::string dir;
   while (std::getline(dirs, dir, ':')) {
     const std::string exe = dir + "/fast-discovery-server";
     if (::access(exe.c_str(), X_OK) == 0) {
-      out::WriteText(profile, ServerProfile(port));
-      c.argv = {exe, "-i", "0", "-l", "127.0.0.1", "-p", std::to_string(port), "-x", profile};
+      c.argv = {exe, "-i", "0", "-l", "127.0.0.1", "-p", std::to_string(port)};
       return c;
     }
   }

@@ -67,8 +67,7 @@ inline constexpr std::size_t kOwnDiscoveryServerAbove = 32;
 /// participants (participant ids 0..63), so a bigger set must use a Discovery Server.
 inline constexpr std::size_t kInitialPeersRange = 64;
 /// `fast-discovery-server` (Debian's fastdds-tools) for a set's own Discovery Server on
-/// 127.0.0.1:`port`, logging to `log`, with its Fast DDS profile (4 MB UDP socket buffers) written
-/// beside the log (`.xml` for `.log`); its pid is set by Spawn. Throws cli::UsageError when the
+/// 127.0.0.1:`port`, logging to `log`; its pid is set by Spawn. Throws cli::UsageError when the
 /// program is not installed.
 LaunchChild OwnDiscoveryServer(int port, const std::string& log);
 /// Waits at most `seconds` until the log of the server spawned from OwnDiscoveryServer says it is
