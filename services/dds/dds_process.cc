@@ -17,6 +17,7 @@
 #include "services/dds/dds_transport.h"
 #include "services/dds/endpoints.h"
 #include "services/dds/join_handshake.h"
+#include "services/dds/world_members.h"
 #include "services/io/input_error.h"
 #include "services/io/json_message.h"
 #include "services/io/recording.h"
@@ -207,206 +208,6 @@ std::string NewRunId() {
   return ns + "-" + hostname + "-" + std::to_string(getpid());
 }
 
-// The world's side of membership over DDS: which identity each member was admitted with, and the
-// events (deaths, departures, timeouts, returns) that the scheduler turns into losses and joins.
-class WorldMembers {
- public:
-  WorldMembers(sim::Lockstep& sched, DdsTransport& tr, std::string run_id,
-               const sim::RuntimeSpec& runtime)
-      : sched_(sched), tr_(tr), run_id_(std::move(run_id)), runtime_(runtime) {}
-
-  /// Binds every active member to the identity of its ready announcement (start-up).
-  void BindAll(Received& rx) {
-    for (const auto& n : sched_.Active()) Bind(n, rx.ready.at(n));
-  }
-  /// A member that announced ready with a new identity while it is not active (restarted,
-  /// respawned, late) or while the logger is missing.
-  bool Returned(Received& rx, const std::string& name) const {
-    const auto r = rx.ready.find(name);
-    if (r == rx.ready.end() || retired_.count(r->second.origin)) return false;
-    const auto b = bound_.find(name);
-    return b == bound_.end() || b->second.origin != r->second.origin;
-  }
-  /// The DDS identity `name` was admitted with ("" when none).
-  std::string OriginOf(const std::string& name) const {
-    const auto b = bound_.find(name);
-    return b == bound_.end() ? "" : b->second.origin;
-  }
-  void Bind(const std::string& name, const ReadyNote& note) {
-    bound_[name] = note;
-    origins_[note.origin] = Identity{name, std::numeric_limits<std::uint64_t>::max()};
-  }
-  /// A member lost by the schedule (a crash at the open step): its identity is retired, so that
-  /// nothing it still sends counts, and members stop waiting for its acknowledgements.
-  void Crashed(const std::string& name) {
-    Retire(name);
-    tr_.PublishControl(ControlNote{run_id_, name, kLostEvent, "fault: crash", "", 0});
-  }
-  /// The writer of `e` is the member we admitted under its source name (or ourselves).
-  bool Accepts(const sim::Envelope& e) const {
-    if (e.source == "world") return e.origin == tr_.Origin();
-    const auto o = origins_.find(e.origin);
-    return o != origins_.end() && o->second.name == e.source && e.step < o->second.until;
-  }
-
-  /// Folds what arrived into the open step: StepDones, returns of lost members, and deaths
-  /// reported by the launcher or departures, which it keeps for ApplyLosses. Call under the
-  /// transport lock (it calls nothing of Fast DDS); true when losses wait to be applied.
-  bool Absorb(Received& rx, std::uint64_t step) {
-    if (const auto it = rx.by_step.find(step); it != rx.by_step.end())
-      for (const auto& e : it->second)
-        if (const auto* d = std::get_if<sim::StepDone>(&e.payload); d && Accepts(e))
-          sched_.Report(*d);
-    for (; notes_seen_ < rx.notes.size(); ++notes_seen_) {
-      const auto& n = rx.notes[notes_seen_];
-      if (n.run_id != run_id_ || n.event != kDiedEvent) continue;
-      Note(n.participant + " died (" + n.detail + "); known " +
-           PrintNumber(std::round(static_cast<double>(sim::WallNanos() - n.wall_ns) / 1e4) / 100) +
-           " ms after");
-      losses_.emplace_back(n.participant, n.detail);
-    }
-    for (const auto& [name, b] : bound_)
-      if (const auto g = rx.gone.find(b.origin); g != rx.gone.end())
-        losses_.emplace_back(name, g->second);
-    for (const auto& p : sched_.plan())
-      if (p.role != sim::Role::kWorld &&
-          (!sched_.IsActive(p.name) || (p.role == sim::Role::kLogger && sched_.LoggerMissing())) &&
-          Returned(rx, p.name) && !Scheduled(p.name, step)) {
-        Bind(p.name, rx.ready.at(p.name));
-        sched_.RequestJoin(p.name);
-        Note(p.name + " is back (respawned): it joins at the next step");
-      }
-    return !losses_.empty();
-  }
-  /// Applies the losses Absorb found (publishes on vigil/Control: never under the lock).
-  void ApplyLosses() {
-    auto pending = std::move(losses_);
-    losses_.clear();
-    for (const auto& [name, why] : pending) Lose(name, why);
-  }
-  /// Members still missing after the step timeout are lost.
-  void Timeouts(double seconds_open) {
-    if (seconds_open < runtime_.step_timeout) return;
-    for (const auto& n : sched_.Pending())
-      if (sched_.IsActive(n))
-        Lose(n, "no StepDone within " + PrintNumber(runtime_.step_timeout) + " s");
-  }
-  void Lose(const std::string& name, const std::string& why) {
-    if (!sched_.IsActive(name) || !bound_.count(name)) return;
-    const auto before = sched_.LossLog().size();
-    sched_.Lose(name, why);
-    if (sched_.LossLog().size() == before) return;
-    Retire(name);
-    Note("lost " + sched_.LossLog().back());
-    // Members waiting for this member's acknowledgements stop waiting.
-    tr_.PublishControl(ControlNote{run_id_, name, kLostEvent, why, "", 0});
-  }
-
- private:
-  // A scheduled restart/start is admitted at its own step boundary (JoinsDue), not earlier.
-  bool Scheduled(const std::string& name, std::uint64_t step) const {
-    if (name == "logger") return false;  // a logger is taken back at once (the world holds for it)
-    for (const auto& f : runtime_.faults)
-      if (f.participant == name && f.step > step &&
-          (f.kind == sim::FaultKind::kRestart || f.kind == sim::FaultKind::kStart))
-        return true;
-    return false;
-  }
-  // Samples stamped from the open step on no longer count (those before were committed).
-  void Retire(const std::string& name) {
-    const auto b = bound_.find(name);
-    if (b == bound_.end()) return;
-    retired_.insert(b->second.origin);
-    origins_[b->second.origin].until = sched_.step();
-    bound_.erase(b);
-  }
-  struct Identity {
-    std::string name;
-    std::uint64_t until;  ///< samples stamped before this step are this member's
-  };
-  sim::Lockstep& sched_;
-  DdsTransport& tr_;
-  std::string run_id_;
-  const sim::RuntimeSpec& runtime_;
-  std::map<std::string, ReadyNote> bound_;
-  std::set<std::string> retired_;
-  std::map<std::string, Identity> origins_;  ///< every identity admitted, by origin
-  std::size_t notes_seen_ = 0;
-  std::vector<std::pair<std::string, std::string>> losses_;
-};
-
-// The world's side of the join handshake (services/dds/join_handshake.h): before the step that
-// admits them opens, every requested joiner and the active members it exchanges samples with
-// answer that they matched each other, and the world's endpoints matched the joiner's. After
-// runtime.step_timeout the world goes on and names who did not answer.
-void AdmitJoiners(DdsTransport& tr, const sim::Lockstep& sched, const WorldMembers& members,
-                  const std::string& run_id, const sim::MissionSpec& spec,
-                  const std::map<std::string, Endpoints>& ep,
-                  const std::vector<std::string>& external) {
-  const auto joiners = sched.JoinRequests();
-  if (joiners.empty()) return;
-  const auto outside = [&](const std::string& n) {
-    return std::find(external.begin(), external.end(), n) != external.end();
-  };
-  struct Wanted {
-    std::string origin;
-    std::vector<std::string> named;  ///< active members that exchange samples with the joiner
-    std::set<std::string> due;       ///< who has not answered yet
-  };
-  std::map<std::string, Wanted> want;
-  for (const auto& x : joiners) {
-    Wanted w{members.OriginOf(x), {}, {}};
-    for (const auto& m : sched.Active())
-      if (m != x && !Between(ep.at(m), ep.at(x)).empty()) w.named.push_back(m);
-    for (const auto& m : w.named)
-      if (!outside(m)) w.due.insert(m);
-    if (!outside(x) && !w.named.empty()) w.due.insert(x);
-    want[x] = std::move(w);
-  }
-  std::size_t seen = 0;
-  tr.With([&](Received& rx) { seen = rx.notes.size(); });
-  const auto start = SteadyClock::now();
-  for (;;) {
-    for (const auto& [x, w] : want)
-      tr.PublishControl(
-          ControlNote{run_id, x, kJoiningEvent, JoiningDetail(w.origin, w.named), "", 0});
-    bool done = false;
-    tr.Wait(
-        [&](Received& rx) {
-          for (; seen < rx.notes.size(); ++seen) {
-            const auto& n = rx.notes[seen];
-            if (n.run_id != run_id || n.event != kMatchedEvent) continue;
-            for (auto& [x, w] : want)
-              if (n.detail == w.origin && members.OriginOf(n.participant) == n.origin)
-                w.due.erase(n.participant);
-          }
-          done = std::all_of(want.begin(), want.end(), [&](const auto& xw) {
-            return xw.second.due.empty() &&
-                   WorldMatched(tr, rx, ep.at("world"), ep.at(xw.first), xw.second.origin);
-          });
-          return done;
-        },
-        kReadyRepeat, &g_stop);
-    if (done) {
-      for (const auto& [x, w] : want)
-        spdlog::info("{} admitted after the join handshake ({} answered, {:.3g} ms)", x,
-                     w.named.empty() ? std::string("nobody to match")
-                                     : Joined(w.named) + (outside(x) ? "" : " and " + x),
-                     SecondsSince(start) * 1e3);
-      return;
-    }
-    if (g_stop) return;
-    if (SecondsSince(start) >= spec.runtime.step_timeout) {
-      for (const auto& [x, w] : want)
-        spdlog::warn(
-            "{} joins without the answers of: {} (not matched within {} s)", x,
-            w.due.empty() ? std::string("the world") : Joined({w.due.begin(), w.due.end()}),
-            PrintNumber(spec.runtime.step_timeout));
-      return;
-    }
-  }
-}
-
 }  // namespace
 
 int RunWorld(const ProcessOptions& o, std::unique_ptr<DdsTransport>* holder) {
@@ -532,7 +333,10 @@ int RunWorld(const ProcessOptions& o, std::unique_ptr<DdsTransport>* holder) {
     }
     if (g_stop && !end) end = sim::EndReason::kInterrupted;
     if (opened && k + 1 > last && !end) end = sim::EndReason::kCompleted;
-    if (!end) AdmitJoiners(*tr, sched, members, config.run_id, spec, expected, o.external);
+    if (!end)
+      AdmitJoiners(
+          *tr, sched, [&](const std::string& n) { return members.OriginOf(n); }, config.run_id,
+          spec.runtime.step_timeout, expected, o.external, &g_stop);
     const sim::Clock clock = sched.OpenStep(end);
     k = clock.step;
     opened = true;

@@ -1,7 +1,12 @@
 #include "services/dds/join_handshake.h"
 
 #include <algorithm>
+#include <chrono>
 #include <sstream>
+
+#include <spdlog/spdlog.h>
+
+#include "core/common/field_error.h"
 
 namespace vigil::ddsbus {
 
@@ -114,11 +119,95 @@ void JoinAnswers::Send(DdsTransport& tr) {
   due_.clear();
 }
 
+namespace {
+
+// The world's endpoints matched the joiner's (identity `origin`) both ways. Under the lock.
 bool WorldMatched(const DdsTransport& tr, const Received& rx, const Endpoints& world,
                   const Endpoints& joiner, const std::string& origin) {
   for (const auto& [t, our_writer] : Between(world, joiner))
     if (Ours(tr, t, our_writer) && !MatchedOrigin(rx, t, our_writer, origin)) return false;
   return true;
+}
+
+std::string Listed(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  return s;
+}
+
+double SecondsSince(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+}  // namespace
+
+void AdmitJoiners(DdsTransport& tr, const sim::Lockstep& sched,
+                  const std::function<std::string(const std::string&)>& origin_of,
+                  const std::string& run_id, double timeout,
+                  const std::map<std::string, Endpoints>& expected,
+                  const std::vector<std::string>& external, const std::atomic<bool>* stop) {
+  const auto joiners = sched.JoinRequests();
+  if (joiners.empty()) return;
+  const auto outside = [&](const std::string& n) {
+    return std::find(external.begin(), external.end(), n) != external.end();
+  };
+  struct Wanted {
+    std::string origin;
+    std::vector<std::string> named;  ///< active members that exchange samples with the joiner
+    std::set<std::string> due;       ///< who has not answered yet
+  };
+  std::map<std::string, Wanted> want;
+  for (const auto& x : joiners) {
+    Wanted w{origin_of(x), {}, {}};
+    for (const auto& m : sched.Active())
+      if (m != x && !Between(expected.at(m), expected.at(x)).empty()) w.named.push_back(m);
+    for (const auto& m : w.named)
+      if (!outside(m)) w.due.insert(m);
+    if (!outside(x) && !w.named.empty()) w.due.insert(x);
+    want[x] = std::move(w);
+  }
+  std::size_t seen = 0;
+  tr.With([&](Received& rx) { seen = rx.notes.size(); });
+  const auto start = std::chrono::steady_clock::now();
+  for (;;) {
+    for (const auto& [x, w] : want)
+      tr.PublishControl(
+          ControlNote{run_id, x, kJoiningEvent, JoiningDetail(w.origin, w.named), "", 0});
+    bool done = false;
+    tr.Wait(
+        [&](Received& rx) {
+          for (; seen < rx.notes.size(); ++seen) {
+            const auto& n = rx.notes[seen];
+            if (n.run_id != run_id || n.event != kMatchedEvent) continue;
+            for (auto& [x, w] : want)
+              if (n.detail == w.origin && origin_of(n.participant) == n.origin)
+                w.due.erase(n.participant);
+          }
+          done = std::all_of(want.begin(), want.end(), [&](const auto& xw) {
+            return xw.second.due.empty() && WorldMatched(tr, rx, expected.at("world"),
+                                                         expected.at(xw.first), xw.second.origin);
+          });
+          return done;
+        },
+        kReadyRepeat, stop);
+    if (done) {
+      for (const auto& [x, w] : want)
+        spdlog::info("{} admitted after the join handshake ({} answered, {:.3g} ms)", x,
+                     w.named.empty() ? std::string("nobody to match")
+                                     : Listed(w.named) + (outside(x) ? "" : " and " + x),
+                     SecondsSince(start) * 1e3);
+      return;
+    }
+    if (stop != nullptr && stop->load()) return;
+    if (SecondsSince(start) >= timeout) {
+      for (const auto& [x, w] : want)
+        spdlog::warn(
+            "{} joins without the answers of: {} (not matched within {} s)", x,
+            w.due.empty() ? std::string("the world") : Listed({w.due.begin(), w.due.end()}),
+            PrintNumber(timeout));
+      return;
+    }
+  }
 }
 
 }  // namespace vigil::ddsbus

@@ -21,6 +21,8 @@
 /// Answers are idempotent: a member answers every repeat it can, so a lost answer costs one
 /// repeat period.
 
+#include <atomic>
+#include <functional>
 #include <map>
 #include <set>
 #include <string>
@@ -29,6 +31,7 @@
 
 #include "services/dds/dds_transport.h"
 #include "services/dds/endpoints.h"
+#include "sim/lockstep.h"
 #include "sim/mission_spec.h"
 #include "sim/process_plan.h"
 
@@ -75,9 +78,15 @@ class JoinAnswers {
   std::size_t notes_seen_ = 0;
 };
 
-/// The world's own side of the handshake for one joiner (origin `origin`): its endpoints matched
-/// the joiner's both ways. Call under the lock.
-bool WorldMatched(const DdsTransport& tr, const Received& rx, const Endpoints& world,
-                  const Endpoints& joiner, const std::string& origin);
+/// The world's side, before it opens the step that admits the joiners `sched` has requested:
+/// publishes the "joining" notes (repeated) and returns once every joiner and every active member
+/// it exchanges samples with answered, and the world's endpoints matched each joiner's
+/// (`origin_of`: the DDS identity a member was admitted with). After `timeout` seconds it logs who
+/// did not answer and returns; also when `stop` is set. External participants are not waited for.
+void AdmitJoiners(DdsTransport& tr, const sim::Lockstep& sched,
+                  const std::function<std::string(const std::string&)>& origin_of,
+                  const std::string& run_id, double timeout,
+                  const std::map<std::string, Endpoints>& expected,
+                  const std::vector<std::string>& external, const std::atomic<bool>* stop);
 
 }  // namespace vigil::ddsbus
