@@ -27,6 +27,15 @@ bool MatchedOrigin(const Received& rx, sim::Topic t, bool our_writer, const std:
   return per.count(origin) > 0;
 }
 
+// Our endpoints (`ours`) and those of the participant with DDS identity `origin` (`theirs`) matched
+// both ways, on every topic one writes and the other reads. Under the lock.
+bool MatchedBothWays(const DdsTransport& tr, const Received& rx, const Endpoints& ours,
+                     const Endpoints& theirs, const std::string& origin) {
+  for (const auto& [t, our_writer] : Between(ours, theirs))
+    if (Ours(tr, t, our_writer) && !MatchedOrigin(rx, t, our_writer, origin)) return false;
+  return true;
+}
+
 }  // namespace
 
 std::vector<std::pair<sim::Topic, bool>> Between(const Endpoints& a, const Endpoints& b) {
@@ -75,10 +84,7 @@ bool JoinAnswers::Matched(const DdsTransport& tr, const Received& rx, const std:
     // A member: matched the joiner's identity exactly (an older process of that name, crashed
     // and not yet expired, may still be matched).
     const Endpoints* theirs = Of(joiner);
-    if (theirs == nullptr) return false;
-    for (const auto& [t, our_writer] : Between(*mine, *theirs))
-      if (Ours(tr, t, our_writer) && !MatchedOrigin(rx, t, our_writer, origin)) return false;
-    return true;
+    return theirs != nullptr && MatchedBothWays(tr, rx, *mine, *theirs, origin);
   }
   // The joiner: matched every member named (by name: it is the newest process of its own).
   for (const auto& m : members) {
@@ -120,14 +126,6 @@ void JoinAnswers::Send(DdsTransport& tr) {
 }
 
 namespace {
-
-// The world's endpoints matched the joiner's (identity `origin`) both ways. Under the lock.
-bool WorldMatched(const DdsTransport& tr, const Received& rx, const Endpoints& world,
-                  const Endpoints& joiner, const std::string& origin) {
-  for (const auto& [t, our_writer] : Between(world, joiner))
-    if (Ours(tr, t, our_writer) && !MatchedOrigin(rx, t, our_writer, origin)) return false;
-  return true;
-}
 
 std::string Listed(const std::vector<std::string>& v) {
   std::string s;
@@ -184,8 +182,9 @@ void AdmitJoiners(DdsTransport& tr, const sim::Lockstep& sched,
                 w.due.erase(n.participant);
           }
           done = std::all_of(want.begin(), want.end(), [&](const auto& xw) {
-            return xw.second.due.empty() && WorldMatched(tr, rx, expected.at("world"),
-                                                         expected.at(xw.first), xw.second.origin);
+            return xw.second.due.empty() &&
+                   MatchedBothWays(tr, rx, expected.at("world"), expected.at(xw.first),
+                                   xw.second.origin);
           });
           return done;
         },
