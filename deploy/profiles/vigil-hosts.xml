@@ -58,6 +58,10 @@
         <data_sharing>
           <kind>OFF</kind>
         </data_sharing>
+        <!-- KEEP_LAST 200 is full from the 200th write on, and Fast DDS 2.9 then puts a
+             heartbeat on every sample, which every reader acknowledges: three wake-ups per
+             delivery instead of one (docs/runtime.md, "Cost and scale"). -->
+        <disable_heartbeat_piggyback>true</disable_heartbeat_piggyback>
       </qos>
       <topic>
         <historyQos>

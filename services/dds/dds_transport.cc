@@ -49,6 +49,10 @@ struct DdsTransport::Impl {
   std::mutex mu;
   std::condition_variable cv;
   Received rx;
+  /// The predicate of the Wait in progress (null when none), evaluated by the listeners after
+  /// each stored sample, and whether it held: the waiting thread is woken only then.
+  const std::function<bool(Received&)>* waiter = nullptr;
+  bool waiter_ready = false;
   std::array<std::atomic<int>, sim::kTopicCount> matched_readers{};  ///< per topic, of our writer
   std::array<std::atomic<int>, sim::kTopicCount> matched_writers{};  ///< per topic, of our reader
   std::string self;
@@ -101,6 +105,7 @@ struct DdsTransport::Impl {
   }
 
   void Push(sim::Envelope e, std::string origin, const std::string& writer) {
+    bool wake = true;
     {
       std::lock_guard<std::mutex> lock(mu);
       if (origin == own_origin) return;
@@ -112,8 +117,12 @@ struct DdsTransport::Impl {
       } else if (e.step >= rx.floor) {
         rx.by_step[e.step].push_back(std::move(e));
       }
+      if (waiter != nullptr) {
+        if (!waiter_ready) waiter_ready = (*waiter)(rx);
+        wake = waiter_ready;
+      }
     }
-    cv.notify_all();
+    if (wake) cv.notify_all();
   }
   /// A remote endpoint of participant `origin` matched (`change` > 0) or unmatched ours on `t`.
   void CountMatch(std::array<std::map<std::string, int>, sim::kTopicCount> Received::*which,
@@ -769,10 +778,20 @@ bool DdsTransport::Wait(const std::function<bool(Received&)>& ready, double seco
                         const std::atomic<bool>* stop) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   std::unique_lock<std::mutex> lock(impl_->mu);
+  Impl& impl = *impl_;
+  // The listeners evaluate `ready` only while this thread sleeps in wait_for (it holds the lock
+  // otherwise), so the two never run it at once; a true result is not evaluated again.
+  const auto done = [&](bool result) {
+    impl.waiter = nullptr;
+    impl.waiter_ready = false;
+    return result;
+  };
   for (;;) {
-    if (ready(impl_->rx)) return true;
-    if ((stop != nullptr && *stop) || std::chrono::steady_clock::now() >= deadline) return false;
-    impl_->cv.wait_for(lock, std::chrono::milliseconds(20));
+    if (impl.waiter_ready || ready(impl.rx)) return done(true);
+    if ((stop != nullptr && *stop) || std::chrono::steady_clock::now() >= deadline)
+      return done(false);
+    impl.waiter = &ready;
+    impl.cv.wait_for(lock, std::chrono::milliseconds(20));
   }
 }
 

@@ -130,6 +130,11 @@ class DdsTransport {
 
   /// Blocks until `ready(received)` is true (returns true), `seconds` pass or `*stop` is set
   /// (returns false). `ready` runs under the lock and may modify the store (take samples).
+  /// While the caller waits, `ready` is also evaluated by the transport thread that stores each
+  /// sample, and the caller is woken only once it holds: a sample that completes nothing costs
+  /// no wake-up of the waiting thread (docs/runtime.md, "Cost and scale"). So `ready` must not
+  /// call into Fast DDS (the transport thread holds Fast DDS's reader lock), only read the store,
+  /// the matched counts and its own captures.
   bool Wait(const std::function<bool(Received&)>& ready, double seconds,
             const std::atomic<bool>* stop = nullptr);
   /// Leaves the domain: deletes the participant in a thread of its own and waits at most
