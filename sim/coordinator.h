@@ -63,6 +63,16 @@ class Coordinator {
   /// later ones see earlier ones' claims. An agent may get no command (it waits a step).
   virtual std::vector<AgentCommand> Decide(const Knowledge& k,
                                            const std::vector<std::uint32_t>& deciding) = 0;
+  /// Topics Observe learns from besides AgentState (e.g. the pursuit authority's SensorReports and
+  /// MissionEvents): an agent that runs a replica of the coordinator reads them too, so that every
+  /// replica sees what the planner would. Default: none.
+  virtual std::vector<Topic> Learns() const { return {}; }
+  /// True when Decide changes the coordinator itself (the pursuit authority's loiters and
+  /// planner state), not only its result. Deciding replicas in the agents then stay identical
+  /// only if each runs Decide on every step on which any agent waits, whether or not its own
+  /// agent does; a coordinator whose Decide depends on the Knowledge alone is asked only by the
+  /// agents that wait. Default: false.
+  virtual bool DecideChangesState() const { return false; }
   /// Topics the coordinator publishes besides AgentCommand when it runs in the planner (e.g. the
   /// pursuit authority's PursuitBelief). Default: none.
   virtual std::vector<Topic> Publications() const { return {}; }

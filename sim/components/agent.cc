@@ -29,9 +29,13 @@ AgentComponent::AgentComponent(const MissionSpec& spec, const Mission& mission, 
 }
 
 std::vector<Topic> AgentComponent::Subscriptions() const {
-  if (deciding_) return {Topic::kAgentState};
-  if (coordinator_) return {Topic::kAgentCommand, Topic::kAgentState};
-  return {Topic::kAgentCommand};
+  std::vector<Topic> v;
+  if (!deciding_) v.push_back(Topic::kAgentCommand);
+  if (coordinator_) {
+    v.push_back(Topic::kAgentState);
+    for (const Topic t : coordinator_->Learns()) v.push_back(t);
+  }
+  return v;
 }
 
 std::vector<Topic> AgentComponent::Publications() const {
@@ -116,12 +120,17 @@ void AgentComponent::Step(const StepContext& ctx, std::span<const Envelope> inbo
     coordinator_->Observe(tracker_->knowledge());
   }
   if (deciding_) {
+    // Every replica decides for the whole waiting team, on the same knowledge, and this agent
+    // keeps its own command. A replica whose Decide changes its state decides on every step on
+    // which anyone waits, so that all replicas make the same calls. (While the planner commands,
+    // the replicas only observe: identical among the agents, they start deciding together.)
     const Knowledge& k = tracker_->knowledge();
     const auto mine = k.agents.find(me_.id);
-    if (mine != k.agents.end() && mine->second.needs_command && s_.needs_command) {
-      for (const auto& c : coordinator_->Decide(k, k.Waiting()))
-        if (c.agent == me_.id) s_.destination = c.destination;
-    }
+    const bool waiting = mine != k.agents.end() && mine->second.needs_command && s_.needs_command;
+    const auto team = k.Waiting();
+    if (waiting || (coordinator_->DecideChangesState() && !team.empty()))
+      for (const auto& c : coordinator_->Decide(k, team))
+        if (waiting && c.agent == me_.id) s_.destination = c.destination;
   } else {
     for (const auto& e : inbox) {
       const auto* c = std::get_if<AgentCommand>(&e.payload);

@@ -242,10 +242,6 @@ Validation PursuitRuntimeMission::Validate(const MissionSpec& spec) const {
   const auto* setup = spec.ConfigAs<PursuitSetup>();
   if (setup == nullptr)
     return FieldError{"pursuit", "a pursuit section (the intruder model and the planner)", "none"};
-  if (spec.runtime.variant != Variant::kCentral)
-    return FieldError{"runtime.variant",
-                      "central (the pursuit mission's central authority is vigil-planner)",
-                      VariantName(spec.runtime.variant)};
   const auto& ids = setup->stationary_ids;
   if (ids.size() < spec.stationary.size() ||
       setup->problem.stationary_count() != static_cast<int>(spec.stationary.size()))

@@ -9,9 +9,11 @@
 ///    MissionEvents ("intruder enter" ..., value = intruder number, node 0 = the base);
 ///  - sensor model: a stationary agent logs the passes at its own node; it answers a query with
 ///    them (the runtime's SensorReport);
-///  - coordinator (vigil-planner): the central authority and planner of sim::PursuitCoordinator,
-///    fed only with the relayed answers and the capturing agent's report (the world's capture
-///    event, which names the agent).
+///  - coordinator: the authority and planner of sim::PursuitCoordinator, fed only with the
+///    relayed answers and the capturing agent's report (the world's capture event, which names
+///    the agent); in vigil-planner (central), or replicated in every agent (decentralized, and
+///    after the planner's loss), each replica deciding for the team and its agent keeping its
+///    own command (sim/coordinator.h).
 /// Differences from the event-driven loop of sim/pursuit/pursuit_mission.h (docs/pursuit.md,
 /// "On the runtime"): time advances in fixed steps, so arrivals, passes and captures are seen at
 /// step resolution; an agent waits above the stationary agent it reached until the answer to its
@@ -35,11 +37,9 @@ class PursuitRuntimeMission : public Mission {
   std::unique_ptr<GroundTruth> MakeGroundTruth(const MissionSpec& spec) const override;
   std::unique_ptr<SensorModel> MakeSensorModel(const MissionSpec& spec,
                                                std::uint32_t stationary) const override;
-  /// Needs the scenario's `pursuit` section (MissionSpec::config holding a PursuitSetup), the
-  /// central variant, and the same stationary agents as the problem.
+  /// Needs the scenario's `pursuit` section (MissionSpec::config holding a PursuitSetup) and the
+  /// same stationary agents as the problem.
   Validation Validate(const MissionSpec& spec) const override;
-  /// Central only for now: agents that lose the planner hold their positions.
-  bool SupportsDecentralized() const override { return false; }
 };
 
 /// The authority and planner on the runtime's knowledge (exposed for tests).
@@ -50,6 +50,13 @@ class PursuitRuntimeCoordinator : public Coordinator {
   std::vector<AgentCommand> Decide(const Knowledge& k,
                                    const std::vector<std::uint32_t>& deciding) override;
   int decisions() const { return coordinator_.decisions(); }
+  /// A replica in an agent (the decentralized variant, or after the planner's loss) learns from
+  /// the relayed answers and the world's capture events, as the planner does.
+  std::vector<Topic> Learns() const override {
+    return {Topic::kSensorReport, Topic::kMissionEvent};
+  }
+  /// Decide keeps the loiters it orders and the planner's memory.
+  bool DecideChangesState() const override { return true; }
   /// PursuitBelief, every step.
   std::vector<Topic> Publications() const override { return {Topic::kPursuitBelief}; }
   /// The authority's latest detection and the summary of the last path set a decision generated

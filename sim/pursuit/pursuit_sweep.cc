@@ -1,8 +1,14 @@
 #include "sim/pursuit/pursuit_sweep.h"
 
 #include <algorithm>
+#include <memory>
+#include <stdexcept>
+#include <string>
 
+#include "sim/in_process_runner.h"
 #include "sim/monte_carlo.h"
+#include "sim/pursuit/pursuit_setup.h"
+#include "sim/run_metrics.h"
 
 namespace vigil::sim {
 
@@ -16,6 +22,54 @@ pursuit::PursuitProblem PointProblem(const pursuit::PursuitProblem& base, const 
   p.beta = point.beta;
   p.gamma = point.gamma;
   return p;
+}
+
+namespace {
+
+// Feeds the run's samples to the metrics, keeping none.
+class MetricsSink : public RecordSink {
+ public:
+  explicit MetricsSink(const MissionSpec& spec) : acc_(spec) {}
+  void Write(const Envelope& e) override { acc_.Add(e); }
+  void EndStep(std::uint64_t) override {}
+  void Finish(std::uint64_t, const std::string&) override {}
+  RunMetrics Result() const { return acc_.Result(); }
+
+ private:
+  MetricsAccumulator acc_;
+};
+
+}  // namespace
+
+PursuitMetrics RunPursuitOnRuntime(const MissionSpec& base, const pursuit::PursuitProblem& problem,
+                                   const PursuitMissionConfig& config) {
+  const auto* setup = base.ConfigAs<PursuitSetup>();
+  if (setup == nullptr)
+    throw std::invalid_argument("RunPursuitOnRuntime: the mission spec has no pursuit section");
+  MissionSpec spec = base;
+  auto mine = std::make_shared<PursuitSetup>(*setup);
+  mine->problem = problem;
+  mine->config.planner = config.planner;
+  mine->config.seed = config.seed;
+  mine->config.planner_work_limit = config.planner_work_limit;
+  mine->config.planner_seconds = config.planner_seconds;
+  spec.config = mine;
+  spec.seed = config.seed;
+  MetricsSink sink(spec);
+  RunInProcess(spec, &sink, nullptr);
+  const RunMetrics m = sink.Result();
+  PursuitMetrics out;
+  out.intruders = static_cast<int>(m.intruders);
+  out.captured = static_cast<int>(m.captured);
+  out.lost = static_cast<int>(m.lost);
+  out.capture_index = m.CaptureIndex();
+  for (const auto& st : m.stationary) {
+    out.idleness_mean.push_back(st.idle_mean);
+    out.idleness_max.push_back(st.idle_max);
+  }
+  for (const auto& a : m.agents) out.fuel_used += a.fuel_used;
+  // Not measured on the runtime (left 0): the missed-deadline integral, decisions, planner times.
+  return out;
 }
 
 std::vector<SweepRow> RunSweep(const SweepSpec& spec, int threads,
@@ -51,8 +105,10 @@ std::vector<SweepRow> RunSweep(const SweepSpec& spec, int threads,
     config.seed = SweepRunSeed(spec.seed, job.run);
     config.planner_work_limit = spec.planner_work_limit;
     config.planner_seconds = spec.planner_seconds;
-    const auto result = RunPursuitMission(problems[static_cast<std::size_t>(job.point)], config);
-    rows[k] = {points[static_cast<std::size_t>(job.point)], job.run, config.seed, result.metrics};
+    const auto& problem = problems[static_cast<std::size_t>(job.point)];
+    rows[k] = {points[static_cast<std::size_t>(job.point)], job.run, config.seed,
+               spec.runtime ? RunPursuitOnRuntime(*spec.runtime, problem, config)
+                            : RunPursuitMission(problem, config).metrics};
   });
   std::vector<SweepRow> finished;
   for (std::size_t k = 0; k < rows.size(); ++k) {

@@ -9,9 +9,11 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <utility>
 #include <vector>
 
+#include "sim/mission_spec.h"
 #include "sim/pursuit/pursuit_mission.h"
 
 namespace vigil::sim {
@@ -33,6 +35,11 @@ struct SweepSpec {
   int shard_count = 1;
   std::uint64_t planner_work_limit = 0;
   double planner_seconds = 0.0;
+  /// When set, every mission is flown on the runtime's components in one process (the lock-step
+  /// of the scenario's process plan, in this spec's variant: the planner's authority or the
+  /// agents' replicas) instead of the event-driven loop; the point's problem and the run's seed
+  /// replace the scenario's. Null: the event-driven loop (RunPursuitMission).
+  std::shared_ptr<const MissionSpec> runtime;
 };
 
 struct SweepRow {
@@ -46,6 +53,12 @@ struct SweepRow {
 std::uint64_t SweepRunSeed(std::uint64_t seed, int run);
 /// The problem of one point.
 pursuit::PursuitProblem PointProblem(const pursuit::PursuitProblem& base, const SweepPoint& point);
+
+/// One mission on the runtime (SweepSpec::runtime): `base` with `problem`, the planner of
+/// `config` and seed `config.seed`, run in one process; the capture counts, idleness and fuel of
+/// its samples (the missed-deadline integral, decisions and planner times are not measured: 0).
+PursuitMetrics RunPursuitOnRuntime(const MissionSpec& base, const pursuit::PursuitProblem& problem,
+                                   const PursuitMissionConfig& config);
 
 /// Runs this shard's jobs on `threads` threads; rows come back in job order (point-major, then
 /// run). `on_done` is called after each run (from worker threads); `cancel` stops early (rows of

@@ -105,6 +105,24 @@ TEST(PursuitOverDds, TheProcessSetFliesThePursuitMissionAsOneProcessWould) {
   EXPECT_TRUE(EqualsInProcessRun(dir.File("run.vrec"), scenario, {"--mission-time", "10"}));
 }
 
+// Decentralized pursuit: no planner; every agent runs a replica of the authority on the answers
+// and capture events it reads itself and keeps its own command. Same samples as in one process.
+TEST(PursuitOverDds, TheDecentralizedSetFliesItAsOneProcessWould) {
+  const std::string scenario = "sim/scenarios/pursuit-B2.json";
+  test::ScratchDir dir("dds-pursuit-dec");
+  const auto r = Launch(dir, 164, "decentralized", "10", scenario);
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err << SetLogs(dir);
+  const auto manifest = nlohmann::json::parse(test::ReadTextFile(dir.File("manifest.json")));
+  for (const auto& p : manifest["processes"]) EXPECT_NE(p["name"], "planner");
+  const auto rec = io::ReadRecording(dir.File("run.vrec"));
+  ASSERT_TRUE(rec.has_end);
+  EXPECT_EQ(rec.end.reason(), "completed");
+  const auto spec = runsum::SpecOfRecording(rec, dir.File("run.vrec"));
+  EXPECT_GT(runsum::MetricsOfRecording(rec, spec).intruders, 0u);
+  EXPECT_TRUE(EqualsInProcessRun(dir.File("run.vrec"), scenario,
+                                 {"--variant", "decentralized", "--mission-time", "10"}));
+}
+
 TEST(ProcessSetStop, SigintStopsEveryProcessAndClosesTheRecording) {
   test::ScratchDir dir("dds-sigint");
   const auto shm_before = ShmEntries();

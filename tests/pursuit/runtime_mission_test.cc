@@ -4,6 +4,7 @@
 // refused naming the field.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <set>
 
@@ -86,21 +87,79 @@ TEST(PursuitOnTheRuntime, TheSameSeedGivesTheSameRunAndAnotherSeedAnother) {
   EXPECT_NE(first_a, first_c);
 }
 
-TEST(PursuitOnTheRuntime, NoTwoAgentsHeadForOrHoverAboveTheSameStationaryAgent) {
-  const auto spec = Spec("pursuit-B2");
-  MemorySink sink;
-  sim::RunInProcess(spec, &sink, nullptr);
-  std::map<std::uint64_t, std::map<std::uint32_t, std::int32_t>> claims;  // step -> agent -> node
-  for (const auto& e : sink.samples)
-    if (const auto* s = std::get_if<sim::AgentState>(&e.payload)) {
-      const std::int32_t node = s->destination != sim::kNoNode ? s->destination : s->at;
-      if (node > 0) claims[e.step][s->agent] = node;
+// Central (the planner's authority) and decentralized (a replica in every agent, each keeping its
+// own command): on no step do two agents head for, or hover above, the same stationary agent.
+class PursuitVariantTest : public ::testing::TestWithParam<sim::Variant> {};
+
+TEST_P(PursuitVariantTest, NoTwoAgentsHeadForOrHoverAboveTheSameStationaryAgent) {
+  for (const char* scenario : {"pursuit-B2", "pursuit-A2"}) {
+    auto spec = Spec(scenario);
+    spec.runtime.variant = GetParam();
+    MemorySink sink;
+    EXPECT_EQ(sim::RunInProcess(spec, &sink, nullptr).end_reason, "completed") << scenario;
+    std::map<std::uint64_t, std::map<std::uint32_t, std::int32_t>> claims;  // step -> agent -> node
+    std::set<std::int32_t> visited;
+    for (const auto& e : sink.samples)
+      if (const auto* s = std::get_if<sim::AgentState>(&e.payload)) {
+        const std::int32_t node = s->destination != sim::kNoNode ? s->destination : s->at;
+        if (node > 0) claims[e.step][s->agent] = node;
+        if (s->at > 0) visited.insert(s->at);
+      }
+    for (const auto& [step, byagent] : claims) {
+      std::set<std::int32_t> nodes;
+      for (const auto& [agent, node] : byagent)
+        EXPECT_TRUE(nodes.insert(node).second)
+            << scenario << " step " << step << ": node " << node << " twice";
     }
-  for (const auto& [step, byagent] : claims) {
-    std::set<std::int32_t> nodes;
-    for (const auto& [agent, node] : byagent)
-      EXPECT_TRUE(nodes.insert(node).second) << "step " << step << ": node " << node << " twice";
+    // The team does fly: more than one stationary agent is reached.
+    EXPECT_GT(visited.size(), 2u) << scenario;
   }
+}
+
+INSTANTIATE_TEST_SUITE_P(Variants, PursuitVariantTest,
+                         ::testing::Values(sim::Variant::kCentral, sim::Variant::kDecentralized),
+                         [](const auto& p) { return std::string(sim::VariantName(p.param)); });
+
+// Every decentralized replica makes the same calls on the same knowledge, so replicas that
+// decide for the whole team agree: the agents' destinations are the ones a single authority that
+// learns what the planner learns would give, step for step, whatever the agents' order.
+TEST(PursuitOnTheRuntime, DecentralizedAgentsDecideLikeOneAuthorityFedWithWhatTheyShare) {
+  auto spec = Spec("pursuit-B2");
+  spec.runtime.variant = sim::Variant::kDecentralized;
+  spec.runtime.mission_time = 15;
+  MemorySink sink;
+  ASSERT_EQ(sim::RunInProcess(spec, &sink, nullptr).end_reason, "completed");
+  // Replay: one coordinator fed with the same inboxes as a replica (AgentState, SensorReport,
+  // MissionEvent of the previous step), deciding whenever anyone waits.
+  sim::PursuitRuntimeCoordinator one(spec);
+  sim::KnowledgeTracker tracker(spec);
+  std::map<std::uint64_t, std::vector<sim::Envelope>> by_step;
+  std::map<std::uint64_t, double> times;
+  for (const auto& e : sink.samples) {
+    if (const auto* c = std::get_if<sim::Clock>(&e.payload)) times[c->step] = c->time;
+    if (std::holds_alternative<sim::AgentState>(e.payload) ||
+        std::holds_alternative<sim::SensorReport>(e.payload) ||
+        std::holds_alternative<sim::MissionEvent>(e.payload))
+      by_step[e.step].push_back(e);
+  }
+  for (auto& [step, v] : by_step) std::stable_sort(v.begin(), v.end(), sim::ConsumeOrder);
+  int checked = 0;
+  for (const auto& [step, time] : times) {
+    if (step == 0) continue;
+    tracker.Absorb(time, by_step[step - 1]);
+    one.Observe(tracker.knowledge());
+    const auto team = tracker.knowledge().Waiting();
+    if (team.empty()) continue;
+    for (const auto& c : one.Decide(tracker.knowledge(), team)) {
+      // The commanded agent's state of this step heads there.
+      for (const auto& e : by_step[step])
+        if (const auto* s = std::get_if<sim::AgentState>(&e.payload); s && s->agent == c.agent) {
+          EXPECT_EQ(s->destination, c.destination) << "step " << step << " agent " << c.agent;
+          ++checked;
+        }
+    }
+  }
+  EXPECT_GT(checked, 3);
 }
 
 TEST(PursuitOnTheRuntime, AnAgentIsCommandedOnlyOnceTheAnswerToItsQueryIsRelayed) {
@@ -143,10 +202,9 @@ std::string ErrorOf(const std::string& scenario, const std::function<void(pb::Sc
 }
 
 TEST(PursuitOnTheRuntime, BadSetUpsAreRefusedNamingTheField) {
-  EXPECT_NE(ErrorOf("pursuit-A2",
-                    [](pb::Scenario& s) { s.mutable_runtime()->set_variant("decentralized"); })
-                .find("runtime.variant"),
-            std::string::npos);
+  EXPECT_EQ(ErrorOf("pursuit-A2",
+                    [](pb::Scenario& s) { s.mutable_runtime()->set_variant("decentralized"); }),
+            "");
   EXPECT_NE(ErrorOf("pursuit-A2", [](pb::Scenario& s) { s.clear_pursuit(); }).find("pursuit"),
             std::string::npos);
   EXPECT_NE(

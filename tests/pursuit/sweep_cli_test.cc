@@ -94,6 +94,43 @@ TEST(SweepCli, ReplayReproducesARunFromItsSeed) {
   EXPECT_EQ(doc["idleness"].size(), 9u);
 }
 
+// --runtime flies each mission on the runtime's components: a row is `vigil run` of the scenario
+// with that row's seed, depth and costs, in the same variant.
+TEST(SweepCli, OnTheRuntimeARowIsTheInProcessRunOfItsSeed) {
+  test::ScratchDir dir("sweep-runtime");
+  const auto r = test::RunVigil({"sweep", kA2, "--depths", "1.5", "--costs", "900:1", "--runs", "3",
+                                 "--runtime", "decentralized", "--out", dir.File("s"), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream in(test::ReadTextFile(dir.File("s/runs.csv")));
+  std::string line;
+  std::getline(in, line);
+  for (int row = 0; row < 2; ++row) std::getline(in, line);  // the second run
+  std::vector<std::string> f;
+  std::stringstream ls(line);
+  std::string cell;
+  while (std::getline(ls, cell, ',')) f.push_back(cell);
+  ASSERT_EQ(f.size(), 20u);
+  EXPECT_EQ(f[1], "action@decentralized");
+  auto sc = nlohmann::json::parse(test::ReadTextFile(kA2));
+  sc["seed"] = std::stoull(f[6]);
+  sc["pursuit"]["search_depth"] = 1.5;
+  sc["pursuit"]["beta"] = 900;
+  sc["pursuit"]["gamma"] = 1;
+  test::WriteTextFile(dir.File("one.json"), sc.dump(1));
+  const auto one =
+      test::RunVigil({"run", dir.File("one.json"), "--in-process", "--variant", "decentralized",
+                      "--out", dir.File("run"), "--json", dir.File("run.json"), "--quiet"});
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  const auto doc = nlohmann::json::parse(test::ReadTextFile(dir.File("run.json")));
+  EXPECT_EQ(doc["intruders"].get<int>(), std::stoi(f[7]));
+  EXPECT_EQ(doc["captured"].get<int>(), std::stoi(f[8]));
+  EXPECT_NEAR(doc["capture_index"].get<double>(), std::stod(f[10]), 1e-12);
+  EXPECT_EQ(
+      test::RunVigil({"sweep", kA2, "--depths", "1", "--runtime", "both", "--out", dir.File("bad")})
+          .exit_code,
+      2);
+}
+
 TEST(SweepCli, BadInputExitsTwoAndNamesTheProblem) {
   test::ScratchDir dir("bad");
   const auto missing =

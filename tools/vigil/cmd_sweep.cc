@@ -4,10 +4,12 @@
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <thread>
 
 #include "services/convert/pursuit_convert.h"
+#include "services/convert/runtime_convert.h"
 #include "services/os/scoped_interrupt.h"
 #include "sim/pursuit/pursuit_sweep.h"
 #include "tools/common/cli.h"
@@ -50,7 +52,8 @@ int RunSweepCommand(const std::vector<std::string>& args) {
   if (!args.empty() && args[0] == "merge") return sweep::Merge({args.begin() + 1, args.end()});
   if (!args.empty() && args[0] == "replay") return sweep::Replay({args.begin() + 1, args.end()});
   if (!args.empty() && args[0] == "bench") return sweep::Bench({args.begin() + 1, args.end()});
-  std::string scenario, planner = "action", costs = "seed", out_dir, shard = "1/1", json, plot_path;
+  std::string scenario, planner = "action", costs = "seed", out_dir, shard = "1/1", json, plot_path,
+                        runtime;
   std::vector<double> depths;
   int runs = 80;
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -73,8 +76,15 @@ int RunSweepCommand(const std::vector<std::string>& args) {
   p.Option("shard", "K/N: run only the jobs with index % N == K-1", &shard);
   p.Option("json", "write the summary as JSON", &json);
   p.Option("plot", "plot file (.png or .svg) instead of DIR/capture_index.png", &plot_path);
+  p.Option("runtime",
+           "central|decentralized: fly each mission on the runtime's components in one process "
+           "(the planner's authority, or a replica in every agent) instead of the event-driven "
+           "loop",
+           &runtime);
   p.Switch("quiet", "no progress line", &quiet);
   p.Parse(args);
+  if (!runtime.empty() && runtime != "central" && runtime != "decentralized")
+    throw cli::UsageError("--runtime: expected central or decentralized, got '" + runtime + "'");
   if (depths.empty())
     throw cli::UsageError("--depths: expected a comma-separated list of search depths > 0");
   for (double d : depths) {
@@ -106,6 +116,12 @@ int RunSweepCommand(const std::vector<std::string>& args) {
   spec.shard_count = shard_n;
   spec.planner_work_limit = sc.planner_work_limit;
   spec.planner_seconds = sc.planner_time_limit;
+  if (!runtime.empty()) {
+    auto mission = convert::LoadMissionSpec(scenario);
+    sim::ParseVariant(runtime, &mission.runtime.variant);
+    spec.runtime = std::make_shared<const sim::MissionSpec>(std::move(mission));
+    planner += "@" + runtime;  // the label of the rows and the plot's curve
+  }
   const std::size_t all = depths.size() * spec.costs.size() * static_cast<std::size_t>(runs);
   const std::size_t mine =
       (all + static_cast<std::size_t>(shard_n - shard_k)) / static_cast<std::size_t>(shard_n);
