@@ -4,6 +4,7 @@
 
 #include <signal.h>
 
+#include <cctype>
 #include <chrono>
 #include <set>
 #include <thread>
@@ -91,7 +92,61 @@ TEST_P(ExternalAgent, JoinsACentralSetAsAgent2AndVisitsWhereThePlannerSendsIt) {
   const auto m = runsum::MetricsOfRecording(rec, spec);
   EXPECT_TRUE(m.AllVisited());
   EXPECT_EQ(m.missed_deadlines, 0u);
+  // It flies as vigil's own agent/2 would: the recording is the in-process run's.
+  EXPECT_TRUE(test::EqualsInProcessRun(dir.File("run/run.vrec"), scenario,
+                                       {"--variant", "central", "--mission-time", "30"}));
 }
+
+// The example in every variant and mission: central pursuit (it flies the pursuit planner's
+// commands), and decentralized visitation and pursuit (it decides with vigil's own Coordinator on
+// what it reads, as its teammates do). Each recording equals the in-process run's.
+struct ExternalCase {
+  const char* scenario;
+  const char* variant;
+  const char* domain;
+};
+class ExternalAgentIn : public ::testing::TestWithParam<ExternalCase> {};
+
+TEST_P(ExternalAgentIn, EveryVariantAndMissionTheRecordingEqualsTheInProcessRun) {
+  const auto c = GetParam();
+  test::ScratchDir dir("dds-external-any");
+  const std::string profile = test::SourcePath("deploy/profiles/vigil.xml");
+  const std::string scenario = test::SourcePath(std::string("sim/scenarios/") + c.scenario);
+  const auto bg = test::RunShell(
+      "{ " + std::string(VIGIL_CLI) + " launch " + scenario + " --variant " + c.variant +
+      " --domain " + c.domain + " --mission-time 10 --insecure --external agent/2 --out " +
+      dir.File("run") + " --profile " + profile + " > " + dir.File("launch.out") + " 2> " +
+      dir.File("launch.err") + "; echo $? > " + dir.File("launch.rc") + "; } & echo $!");
+  const int launcher = std::stoi(bg.out);
+  const auto agent =
+      test::RunShell(std::string(VIGIL_BINARY_DIR) +
+                     "/tools/external_agent_example/vigil_external_agent --id 2 --domain " +
+                     c.domain + " --profile " + profile + " --timeout 60");
+  for (int i = 0; i < 600 && kill(launcher, 0) == 0; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  ASSERT_NE(kill(launcher, 0), 0) << "vigil launch did not finish";
+  EXPECT_EQ(agent.exit_code, 0) << agent.err;
+  ASSERT_EQ(test::ReadTextFile(dir.File("launch.rc")), "0\n")
+      << test::ReadTextFile(dir.File("launch.err"));
+  std::size_t states_of_2 = 0;
+  for (const auto& r : io::ReadRecording(dir.File("run/run.vrec")).records)
+    states_of_2 += r.has_agent_state() && r.agent_state().agent() == 2;
+  EXPECT_GT(states_of_2, 100u);
+  EXPECT_TRUE(test::EqualsInProcessRun(dir.File("run/run.vrec"), scenario,
+                                       {"--variant", c.variant, "--mission-time", "10"}));
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, ExternalAgentIn,
+                         ::testing::Values(ExternalCase{"pursuit-A2.json", "central", "165"},
+                                           ExternalCase{"visitation-team.json", "decentralized",
+                                                        "166"},
+                                           ExternalCase{"pursuit-B2.json", "decentralized", "167"}),
+                         [](const auto& p) {
+                           std::string n = std::string(p.param.scenario) + "_" + p.param.variant;
+                           for (auto& ch : n)
+                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           return n;
+                         });
 
 // Alone on a domain it gives up after --timeout with a message and exit 1, and leaves cleanly
 // (a participant left to static destructors used to end it with a segmentation fault).

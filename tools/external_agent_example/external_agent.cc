@@ -1,6 +1,8 @@
-// An external mobile agent for a vigil process set (central variant): it takes the place of
-// "agent/ID", flies where the planner sends it, and follows the lock-step protocol of
-// docs/protocol.md (version 3). Only the IDL-generated types and Fast DDS are used.
+// An external mobile agent for a vigil process set: it takes the place of "agent/ID" and follows
+// the lock-step protocol of docs/protocol.md (version 5), in either mission (visitation, pursuit).
+// Central variant: it flies where the planner sends it, with only the IDL-generated types and
+// Fast DDS. Decentralized variant: it must decide exactly as its teammates do, so it runs vigil's
+// own agent and Coordinator on what it reads (vigil_decider.h).
 //   usage: vigil_external_agent --id ID [--domain N] [--profile deploy/profiles/vigil.xml]
 //                               [--security DIR] [--timeout SECONDS]
 // --timeout: how long to wait for the MissionConfig and for every endpoint to match (default 60;
@@ -35,6 +37,7 @@
 #include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include "tools/external_agent_example/vigil_decider.h"
 #include "vigilPubSubTypes.h"
 
 using namespace eprosima::fastdds::dds;
@@ -50,6 +53,8 @@ enum {
   kAgentStateTopic = 2,
   kAgentCommandTopic = 3,
   kSensorQueryTopic = 4,
+  kSensorReportTopic = 5,
+  kMissionEventTopic = 7,
   kStepDoneTopic = 1,
   kTopics = 9  // protocol 4: Clock, StepDone, ..., MissionEvent, PursuitBelief
 };
@@ -64,6 +69,7 @@ struct Inbox {
   vigil_idl::MissionConfig config;
   std::map<std::uint64_t, vigil_idl::Clock> clocks;
   std::map<std::uint64_t, std::vector<vigil_idl::AgentCommand>> commands;  // by step
+  std::unique_ptr<external::VigilDecider> decider;                         // decentralized only
 };
 
 template <typename T, typename F>
@@ -183,7 +189,7 @@ int main(int argc, char** argv) {
   }
   // Everything after the participant exists runs in `run`, so that every way out of it (an error
   // included) deletes the participant before exit: leaving it to static destructors crashes.
-  std::unique_ptr<DataReaderListener> l_config, l_clock, l_cmd;
+  std::unique_ptr<DataReaderListener> l_config, l_clock, l_cmd, l_state, l_report, l_event;
   auto run = [&]() -> int {
     // Protocol 3: our writers publish in the partition named like us (readers check every sample's
     // source stamp against it; in a secure set our permissions allow only that partition); we read
@@ -206,6 +212,8 @@ int main(int argc, char** argv) {
     Topic* t_state = topic("vigil/AgentState", new vigil_idl::AgentStatePubSubType());
     Topic* t_cmd = topic("vigil/AgentCommand", new vigil_idl::AgentCommandPubSubType());
     Topic* t_query = topic("vigil/SensorQuery", new vigil_idl::SensorQueryPubSubType());
+    Topic* t_report = topic("vigil/SensorReport", new vigil_idl::SensorReportPubSubType());
+    Topic* t_event = topic("vigil/MissionEvent", new vigil_idl::MissionEventPubSubType());
 
     Inbox in;
     l_config.reset(MakeListener<vigil_idl::MissionConfig>(
@@ -239,10 +247,20 @@ int main(int argc, char** argv) {
     const vigil_idl::MobileConfig* mine = nullptr;
     for (const auto& m : cfg.mobile())
       if (m.id() == id) mine = &m;
-    if (mine == nullptr || cfg.variant() != "central") {
-      std::fprintf(stderr, "%s: the run has no mobile agent %u or is not central\n", me.c_str(),
-                   id);
+    const bool decentralized = cfg.variant() == "decentralized";
+    if (mine == nullptr || (!decentralized && cfg.variant() != "central")) {
+      std::fprintf(stderr, "%s: the run has no mobile agent %u or its variant '%s' is unknown\n",
+                   me.c_str(), id, cfg.variant().c_str());
       return 2;
+    }
+    if (decentralized) {
+      try {
+        std::lock_guard<std::mutex> lock(in.mu);
+        in.decider = std::make_unique<external::VigilDecider>(cfg, id);
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "%s: cannot read the run's scenario: %s\n", me.c_str(), e.what());
+        return 2;
+      }
     }
     std::map<int, std::pair<double, double>> node;  // id -> position; 0 = base
     node[0] = {cfg.base_x(), cfg.base_y()};
@@ -252,20 +270,56 @@ int main(int argc, char** argv) {
 
     DataReader* r_clock =
         sub->create_datareader_with_profile(t_clock, "vigil_reader", l_clock.get());
-    DataReader* r_cmd = sub->create_datareader_with_profile(t_cmd, "vigil_reader", l_cmd.get());
+    // Central: the planner's commands. Decentralized: what the Coordinator replica reads.
+    DataReader* r_cmd = nullptr;
+    std::vector<std::pair<DataReader*, int>> r_team;  // reader, writers it needs
+    const int agents = static_cast<int>(cfg.mobile().size());
+    if (!decentralized) {
+      r_cmd = sub->create_datareader_with_profile(t_cmd, "vigil_reader", l_cmd.get());
+    } else {
+      auto feed = [](Inbox& b, vigil::sim::Envelope e) {
+        if (b.decider) b.decider->Add(std::move(e));
+      };
+      l_state.reset(MakeListener<vigil_idl::AgentState>(
+          &in,
+          [&](Inbox& b, const vigil_idl::AgentState& x) { feed(b, vigil::ddsbus::FromIdl(x)); }));
+      l_report.reset(MakeListener<vigil_idl::SensorReport>(
+          &in,
+          [&](Inbox& b, const vigil_idl::SensorReport& x) { feed(b, vigil::ddsbus::FromIdl(x)); }));
+      l_event.reset(MakeListener<vigil_idl::MissionEvent>(
+          &in,
+          [&](Inbox& b, const vigil_idl::MissionEvent& x) { feed(b, vigil::ddsbus::FromIdl(x)); }));
+      for (const auto t : in.decider->Reads()) {
+        const int i = static_cast<int>(t);
+        if (i == kAgentStateTopic)
+          r_team.emplace_back(
+              sub->create_datareader_with_profile(t_state, "vigil_reader", l_state.get()),
+              agents - 1);
+        else if (i == kSensorReportTopic)
+          r_team.emplace_back(
+              sub->create_datareader_with_profile(t_report, "vigil_reader", l_report.get()),
+              sensors);
+        else if (i == kMissionEventTopic)
+          r_team.emplace_back(
+              sub->create_datareader_with_profile(t_event, "vigil_reader", l_event.get()), 1);
+      }
+    }
     DataWriter* w_state = pub->create_datawriter_with_profile(t_state, "vigil_writer");
     DataWriter* w_query = pub->create_datawriter_with_profile(t_query, "vigil_writer");
     DataWriter* w_done = pub->create_datawriter_with_profile(t_done, "vigil_writer");
-    // Matching: world + planner + logger read AgentState; sensors + logger read SensorQuery.
+    // Matching: world + planner + logger read AgentState (decentralized: world, logger and the
+    // other agents); sensors + logger read SensorQuery.
     // Polled without the inbox lock: Fast DDS calls our listeners (which take that lock) with its
     // own locks held, so calling a status getter under the inbox lock can deadlock.
     // Matched so far against what is needed, one entry per endpoint.
     const auto matching = [&] {
-      return std::vector<std::pair<int, int>>{{Matched(w_state), 3},
-                                              {Matched(w_query), sensors + 1},
-                                              {Matched(w_done), 2},
-                                              {Matched(r_clock), 1},
-                                              {Matched(r_cmd), 1}};
+      std::vector<std::pair<int, int>> v{{Matched(w_state), decentralized ? agents + 1 : 3},
+                                         {Matched(w_query), sensors + 1},
+                                         {Matched(w_done), 2},
+                                         {Matched(r_clock), 1}};
+      if (r_cmd != nullptr) v.emplace_back(Matched(r_cmd), 1);
+      for (const auto& [r, need] : r_team) v.emplace_back(Matched(r), need);
+      return v;
     };
     const bool matched = Poll(timeout, [&] {
       for (const auto& [have, need] : matching())
@@ -273,8 +327,14 @@ int main(int argc, char** argv) {
       return true;
     });
     if (!matched) {
-      const char* names[] = {"AgentState readers", "SensorQuery readers", "StepDone readers",
-                             "Clock writers", "AgentCommand writers"};
+      const char* names[] = {
+          "AgentState readers",
+          "SensorQuery readers",
+          "StepDone readers",
+          "Clock writers",
+          decentralized ? "writers of a topic the Coordinator reads" : "AgentCommand writers",
+          "writers of a topic the Coordinator reads",
+          "writers of a topic the Coordinator reads"};
       std::string missing;
       const auto now = matching();
       for (std::size_t i = 0; i < now.size(); ++i)
@@ -336,10 +396,14 @@ int main(int argc, char** argv) {
         clock = in.clocks[k];
       }
       if (k > 0 && !clock.free_running()) {
-        const auto want = clock.expected().size() > kAgentCommandTopic
-                              ? clock.expected()[kAgentCommandTopic]
-                              : 0u;
-        Wait(in, 30, [&] { return in.commands[k - 1].size() >= want; });
+        if (decentralized) {
+          Wait(in, 30, [&] { return in.decider->Complete(k - 1, clock); });
+        } else {
+          const auto want = clock.expected().size() > kAgentCommandTopic
+                                ? clock.expected()[kAgentCommandTopic]
+                                : 0u;
+          Wait(in, 30, [&] { return in.commands[k - 1].size() >= want; });
+        }
       }
       {
         std::lock_guard<std::mutex> lock(in.mu);
@@ -348,22 +412,48 @@ int main(int argc, char** argv) {
         in.clocks.erase(k);
       }
       std::uint32_t published[kTopics] = {0};
-      if (!clock.final()) {
+      if (decentralized && !clock.final()) {
+        std::vector<vigil::sim::Payload> outs;
+        {
+          std::lock_guard<std::mutex> lock(in.mu);
+          outs = in.decider->Step(clock);
+        }
+        for (auto& p : outs) {
+          vigil::sim::Envelope e;
+          vigil_idl::Stamp st;
+          stamp(st, k);
+          vigil::ddsbus::StampFromIdl(st, &e);
+          e.payload = std::move(p);
+          if (const auto* a = std::get_if<vigil::sim::AgentState>(&e.payload)) {
+            auto d = vigil::ddsbus::ToIdl(e, *a);
+            w_state->write(&d);
+            ++published[kAgentStateTopic];
+            std::lock_guard<std::mutex> lock(in.mu);
+            in.decider->Add(e);  // we read our own state next step, as the teammates do
+          } else if (const auto* q = std::get_if<vigil::sim::SensorQuery>(&e.payload)) {
+            auto d = vigil::ddsbus::ToIdl(e, *q);
+            w_query->write(&d);
+            ++published[kSensorQueryTopic];
+          }
+        }
+      } else if (!clock.final()) {
         bool reached = false;
-        if (k > 0) {  // move from (k-1)dt to k dt
-          const double t0 = static_cast<double>(k - 1) * dt;
+        if (k > 0) {                            // move from (k-1)dt to k dt
+          const double t0 = clock.time() - dt;  // as vigil's agent: the Clock's time less a step
           if (s.destination() < 0 || s.out_of_fuel()) {
             if (s.at() != 0 && !s.out_of_fuel()) burn(dt);
           } else {
             const auto [tx, ty] = node[s.destination()];
-            const double rem = std::hypot(tx - s.x(), ty - s.y());
+            const double dx = tx - s.x(), dy = ty - s.y();
+            const double rem = std::sqrt(dx * dx + dy * dy);  // not hypot: the same bits as vigil
             const double fly = std::min(dt, rem / mine->speed());
             s.at(-1);
             s.distance(s.distance() + fly * mine->speed());
             burn(fly);
             if (fly * mine->speed() < rem) {
-              s.x(s.x() + (tx - s.x()) * fly * mine->speed() / rem),
-                  s.y(s.y() + (ty - s.y()) * fly * mine->speed() / rem);
+              // The fraction first, as vigil's agent computes it, so both give the same bits.
+              const double f = fly * mine->speed() / rem;
+              s.x(s.x() + (tx - s.x()) * f), s.y(s.y() + (ty - s.y()) * f);
             } else {
               s.x(tx), s.y(ty), s.at(s.destination()), s.destination(-1), s.arrival_time(t0 + fly);
               if (s.at() == 0) {
