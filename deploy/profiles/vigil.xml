@@ -80,12 +80,14 @@
       <!-- Publication stays synchronous (the default): write() hands the sample to every matched
            reader's transport before it returns, which the lock-step's loss rule relies on. The
            heartbeat period bounds how long a sample the transport dropped waits for its repair;
-           20 ms, not the 3 s default (a lock-step step waits for it), nor 1 ms (every writer
-           with an unacknowledged sample then wakes 1000 times a second). -->
+           100 ms, not the 3 s default (a lock-step step waits for it), nor 20 ms: a writer that
+           writes every step always has a sample unacknowledged, so it sends a heartbeat every
+           period to each reader, and each answers; at 51 processes 20 ms cost twice the CPU per
+           step (docs/measurements.md). -->
       <times>
         <heartbeatPeriod>
           <sec>0</sec>
-          <nanosec>20000000</nanosec>
+          <nanosec>100000000</nanosec>
         </heartbeatPeriod>
       </times>
     </data_writer>

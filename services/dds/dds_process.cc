@@ -113,7 +113,7 @@ std::string ShortOf(Received& rx, std::uint64_t step, const sim::ProcessHost& ho
 }
 
 // How long a reader waits for samples still missing once a loss was announced on vigil/Control.
-// A live writer repairs a dropped sample within a heartbeat period or two (20 ms); a writer that
+// A live writer repairs a dropped sample within a heartbeat period or two (100 ms); a writer that
 // died after its StepDone cannot, and its readers would otherwise wait runtime.step_timeout, miss
 // their own StepDones and be dropped in turn.
 constexpr double kShortAfterLoss = 1.0;
