@@ -72,6 +72,11 @@ struct Inbox {
   std::unique_ptr<external::VigilDecider> decider;                         // decentralized only
 };
 
+// Decentralized: a sample the Coordinator replica reads (called by a listener, inbox lock held).
+void Feed(Inbox& b, vigil::sim::Envelope e) {
+  if (b.decider) b.decider->Add(std::move(e));
+}
+
 template <typename T, typename F>
 class Listener : public DataReaderListener {
  public:
@@ -277,18 +282,15 @@ int main(int argc, char** argv) {
     if (!decentralized) {
       r_cmd = sub->create_datareader_with_profile(t_cmd, "vigil_reader", l_cmd.get());
     } else {
-      auto feed = [](Inbox& b, vigil::sim::Envelope e) {
-        if (b.decider) b.decider->Add(std::move(e));
-      };
       l_state.reset(MakeListener<vigil_idl::AgentState>(
           &in,
-          [&](Inbox& b, const vigil_idl::AgentState& x) { feed(b, vigil::ddsbus::FromIdl(x)); }));
+          [](Inbox& b, const vigil_idl::AgentState& x) { Feed(b, vigil::ddsbus::FromIdl(x)); }));
       l_report.reset(MakeListener<vigil_idl::SensorReport>(
           &in,
-          [&](Inbox& b, const vigil_idl::SensorReport& x) { feed(b, vigil::ddsbus::FromIdl(x)); }));
+          [](Inbox& b, const vigil_idl::SensorReport& x) { Feed(b, vigil::ddsbus::FromIdl(x)); }));
       l_event.reset(MakeListener<vigil_idl::MissionEvent>(
           &in,
-          [&](Inbox& b, const vigil_idl::MissionEvent& x) { feed(b, vigil::ddsbus::FromIdl(x)); }));
+          [](Inbox& b, const vigil_idl::MissionEvent& x) { Feed(b, vigil::ddsbus::FromIdl(x)); }));
       for (const auto t : in.decider->Reads()) {
         const int i = static_cast<int>(t);
         if (i == kAgentStateTopic)

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -30,7 +31,7 @@ class VigilDecider {
   /// The run's MissionSpec from the world's MissionConfig, and agent `id` of it.
   VigilDecider(const vigil_idl::MissionConfig& config, std::uint32_t id)
       : spec_(vigil::ddsbus::SpecOfConfig(vigil::ddsbus::ConfigFromIdl(config))),
-        mission_(vs::FindMission(spec_.runtime.mission)),
+        mission_(MissionOf(spec_)),
         agent_(std::make_unique<vs::AgentComponent>(spec_, *mission_, id)) {}
 
   /// The lock-step topics this agent reads (besides Clock): AgentState, and what the mission's
@@ -74,6 +75,11 @@ class VigilDecider {
   }
 
  private:
+  static const vs::Mission* MissionOf(const vs::MissionSpec& spec) {
+    const vs::Mission* m = vs::FindMission(spec.runtime.mission);
+    if (m == nullptr) throw std::invalid_argument("unknown mission '" + spec.runtime.mission + "'");
+    return m;
+  }
   vs::MissionSpec spec_;
   const vs::Mission* mission_;
   std::unique_ptr<vs::AgentComponent> agent_;
