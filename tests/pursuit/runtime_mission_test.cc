@@ -12,6 +12,7 @@
 #include "services/io/input_error.h"
 #include "services/io/json_message.h"
 #include "sim/in_process_runner.h"
+#include "sim/lockstep.h"
 #include "sim/pursuit/pursuit_runtime_mission.h"
 #include "sim/run_metrics.h"
 #include "tests/support/memory_sink.h"
@@ -186,6 +187,39 @@ TEST(PursuitOnTheRuntime, AnAgentIsCommandedOnlyOnceTheAnswerToItsQueryIsRelayed
     EXPECT_EQ(cmd.agent, 1u);
     EXPECT_NE(cmd.destination, 7);
     EXPECT_NE(cmd.destination, sim::kNoNode);
+  }
+}
+
+// The planner's loss in a central pursuit run: the agents' replicas, which only observed until
+// then, decide together from the next step; the agents keep flying and never claim one node twice.
+TEST(PursuitOnTheRuntime, ThePlannersLossTurnsTheAgentsToTheirReplicas) {
+  auto spec = Spec("pursuit-B2");
+  std::string why;
+  ASSERT_TRUE(sim::AddFaults("100:planner:crash", &spec, &why)) << why;
+  MemorySink sink;
+  ASSERT_EQ(sim::RunInProcess(spec, &sink, nullptr).end_reason, "completed");
+  std::size_t changed = 0, after = 0;
+  std::map<std::uint64_t, std::map<std::uint32_t, std::int32_t>> claims;  // step -> agent -> node
+  for (const auto& e : sink.samples) {
+    if (const auto* ev = std::get_if<sim::MissionEvent>(&e.payload);
+        ev && ev->kind == sim::EventKind::kVariantChanged) {
+      ++changed;
+      EXPECT_NE(ev->text.find("decentralized"), std::string::npos) << ev->text;
+    }
+    EXPECT_FALSE(e.source == "planner" && e.step > 100) << "the planner published at " << e.step;
+    const auto* s = std::get_if<sim::AgentState>(&e.payload);
+    if (s == nullptr) continue;
+    // A departure after the loss: decided by the agent itself.
+    if (e.step > 101 && s->destination != sim::kNoNode && s->at != sim::kNoNode) ++after;
+    const std::int32_t node = s->destination != sim::kNoNode ? s->destination : s->at;
+    if (node > 0) claims[e.step][s->agent] = node;
+  }
+  EXPECT_EQ(changed, 1u);
+  EXPECT_GT(after, 5u);
+  for (const auto& [step, byagent] : claims) {
+    std::set<std::int32_t> nodes;
+    for (const auto& [agent, node] : byagent)
+      EXPECT_TRUE(nodes.insert(node).second) << "step " << step << ": node " << node << " twice";
   }
 }
 
