@@ -55,5 +55,29 @@ TEST(CycloneAgent, FliesAgent2OfACentralSetAndTheRecordingEqualsTheInProcessRun)
 #endif
 }
 
+// The same agent in the pursuit mission: the planner's commands are all it needs there too.
+TEST(CycloneAgent, FliesAgent2OfACentralPursuitSetAndTheRecordingEqualsTheInProcessRun) {
+#ifndef VIGIL_CYCLONE_AGENT
+  GTEST_SKIP() << "Cyclone DDS (cyclonedds-dev, cyclonedds-tools) was not found at configure time";
+#else
+  constexpr int kPursuitDomain = 168;
+  const std::string scenario = "sim/scenarios/pursuit-A2.json";
+  test::ScratchDir dir("dds-cyclone-pursuit");
+  const int launcher = test::LaunchInBackground(dir, kPursuitDomain, "10",
+                                                " --variant central --external agent/2", scenario);
+  const auto agent = test::RunShell(std::string(VIGIL_CYCLONE_AGENT) + " --id 2 --domain " +
+                                    std::to_string(kPursuitDomain) + " --timeout 120");
+  ASSERT_EQ(test::WaitExit(launcher, 180), 0) << "vigil launch did not finish";
+  EXPECT_EQ(agent.exit_code, 0) << agent.err;
+  ASSERT_EQ(test::LaunchExitCode(dir), 0) << test::SetLogs(dir);
+  std::size_t queries_of_2 = 0;
+  for (const auto& r : io::ReadRecording(dir.File("run.vrec")).records)
+    queries_of_2 += r.has_sensor_query() && r.sensor_query().agent() == 2;
+  EXPECT_GT(queries_of_2, 1u);
+  EXPECT_TRUE(test::EqualsInProcessRun(dir.File("run.vrec"), scenario,
+                                       {"--variant", "central", "--mission-time", "10"}));
+#endif
+}
+
 }  // namespace
 }  // namespace vigil
