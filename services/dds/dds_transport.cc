@@ -2,6 +2,7 @@
 // compile).
 #include "services/dds/dds_transport.h"
 #include "services/dds/endpoints.h"
+#include "services/dds/protocol_check.h"
 
 #include <algorithm>
 #include <array>
@@ -295,19 +296,6 @@ int TopicIndexOf(const std::string& path) {
   return -1;
 }
 
-const char* DurabilityText(fdds::DurabilityQosPolicyKind k) {
-  switch (k) {
-    case fdds::VOLATILE_DURABILITY_QOS:
-      return "volatile";
-    case fdds::TRANSIENT_LOCAL_DURABILITY_QOS:
-      return "transient-local";
-    case fdds::TRANSIENT_DURABILITY_QOS:
-      return "transient";
-    default:
-      return "persistent";
-  }
-}
-
 std::vector<std::int16_t> Ids(const std::vector<fdds::DataRepresentationId_t>& r) {
   std::vector<std::int16_t> ids;
   for (const auto id : r) ids.push_back(static_cast<std::int16_t>(id));
@@ -328,43 +316,12 @@ Received::RemoteEndpoint RemoteOf(const ProxyData& d, int t, bool writer) {
           q.m_partition.size()};
 }
 
-bool HasXcdr1(const std::vector<fdds::DataRepresentationId_t>& r) {
-  return r.empty() || std::find(r.begin(), r.end(), fdds::XCDR_DATA_REPRESENTATION) != r.end();
-}
-
-// What a remote endpoint on lock-step topic `t` does differently from the protocol, "" if
-// nothing checked here: the type name; for a writer, reliability, durability (at least what our
-// reader asks), data representation and its one partition; for a reader, durability (at most
-// transient-local) and data representation. `reader_durability` is what our reader of `t` asks.
-std::string Mismatch(int t, bool remote_writer, const std::string& type,
-                     fdds::ReliabilityQosPolicyKind reliability,
-                     fdds::DurabilityQosPolicyKind durability,
-                     const std::vector<fdds::DataRepresentationId_t>& representation,
-                     std::size_t partitions, int reader_durability) {
-  std::vector<std::string> what;
-  if (type != TypeNameOf(t)) what.push_back("type '" + type + "', not '" + TypeNameOf(t) + "'");
-  if (remote_writer) {
-    if (reliability == fdds::BEST_EFFORT_RELIABILITY_QOS)
-      what.push_back("best-effort (the set's readers are reliable)");
-    if (durability < reader_durability)
-      what.push_back(std::string(DurabilityText(durability)) + " (a reader here asks " +
-                     DurabilityText(static_cast<fdds::DurabilityQosPolicyKind>(reader_durability)) +
-                     ")");
-    if (!representation.empty() && representation.front() != fdds::XCDR_DATA_REPRESENTATION)
-      what.push_back("writes XCDR2 (the set uses XCDR1, plain CDR)");
-    if (partitions != 1)
-      what.push_back("in " + std::to_string(partitions) +
-                     " partitions (a writer publishes in one, its participant's name)");
-  } else {
-    if (durability > fdds::TRANSIENT_LOCAL_DURABILITY_QOS)
-      what.push_back(std::string("asks ") + DurabilityText(durability) +
-                     " (the set's writers offer transient-local)");
-    if (!HasXcdr1(representation)) what.push_back("reads XCDR2 only (the set writes XCDR1)");
-  }
-  std::string text;
-  for (const auto& w : what) text += (text.empty() ? "" : ", ") + w;
-  return text;
-}
+// ProtocolMismatch (protocol_check.h) numbers the policies as Fast DDS does.
+static_assert(PolicyKinds::kBestEffort == fdds::BEST_EFFORT_RELIABILITY_QOS);
+static_assert(PolicyKinds::kVolatile == fdds::VOLATILE_DURABILITY_QOS &&
+              PolicyKinds::kTransientLocal == fdds::TRANSIENT_LOCAL_DURABILITY_QOS &&
+              PolicyKinds::kTransient == fdds::TRANSIENT_DURABILITY_QOS);
+static_assert(PolicyKinds::kXcdr1 == fdds::XCDR_DATA_REPRESENTATION);
 
 // Participants that leave (a clean exit) or whose lease expires (killed, or paused for longer than
 // the lease): the world drops the member it admitted with that identity, members lose their world.
@@ -726,13 +683,8 @@ std::string DdsTransport::Incompatible(const Received& rx) const {
   std::string text;
   for (const auto& [guid, e] : rx.remote_endpoints) {
     if (!(e.writer ? impl_->reads[e.topic] : impl_->writes[e.topic]).load()) continue;
-    std::vector<fdds::DataRepresentationId_t> representation;
-    for (const auto id : e.representation)
-      representation.push_back(static_cast<fdds::DataRepresentationId_t>(id));
-    const std::string what = Mismatch(
-        e.topic, e.writer, e.type, static_cast<fdds::ReliabilityQosPolicyKind>(e.reliability),
-        static_cast<fdds::DurabilityQosPolicyKind>(e.durability), representation, e.partitions,
-        impl_->reader_durability[e.topic]);
+    const std::string what =
+        ProtocolMismatch(e, TypeNameOf(e.topic), impl_->reader_durability[e.topic]);
     if (what.empty()) continue;
     const auto n = rx.name_of.find(e.origin);
     text += (text.empty() ? "" : "; ") + (n != rx.name_of.end() ? n->second : e.origin) + "'s " +
