@@ -6,6 +6,8 @@
 
 #include <cctype>
 #include <chrono>
+#include <filesystem>
+#include <iostream>
 #include <set>
 #include <thread>
 
@@ -112,27 +114,42 @@ TEST_P(ExternalAgentIn, EveryVariantAndMissionTheRecordingEqualsTheInProcessRun)
   test::ScratchDir dir("dds-external-any");
   const std::string profile = test::SourcePath("deploy/profiles/vigil.xml");
   const std::string scenario = test::SourcePath(std::string("sim/scenarios/") + c.scenario);
-  const auto bg = test::RunShell(
-      "{ " + std::string(VIGIL_CLI) + " launch " + scenario + " --variant " + c.variant +
-      " --domain " + c.domain + " --mission-time 10 --insecure --external agent/2 --out " +
-      dir.File("run") + " --profile " + profile + " > " + dir.File("launch.out") + " 2> " +
-      dir.File("launch.err") + "; echo $? > " + dir.File("launch.rc") + "; } & echo $!");
-  const int launcher = std::stoi(bg.out);
-  const auto agent =
-      test::RunShell(std::string(VIGIL_BINARY_DIR) +
-                     "/tools/external_agent_example/vigil_external_agent --id 2 --domain " +
-                     c.domain + " --profile " + profile + " --timeout 60");
-  for (int i = 0; i < 600 && kill(launcher, 0) == 0; ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  ASSERT_NE(kill(launcher, 0), 0) << "vigil launch did not finish";
-  EXPECT_EQ(agent.exit_code, 0) << agent.err;
-  ASSERT_EQ(test::ReadTextFile(dir.File("launch.rc")), "0\n")
-      << test::ReadTextFile(dir.File("launch.err"));
+  // Once in about fifteen runs (a fresh-clone rehearsal), a start-up of this set left the world
+  // undiscovered by everyone for the whole discovery timeout, the cause not found (docs/runtime.md,
+  // "Known limits"): such a start-up is printed and tried once more, in a directory of its own.
+  std::string run;
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    run = dir.File("run" + std::to_string(attempt));
+    const auto bg = test::RunShell("{ " + std::string(VIGIL_CLI) + " launch " + scenario +
+                                   " --variant " + c.variant + " --domain " + c.domain +
+                                   " --mission-time 10 --insecure --external agent/2 --out " + run +
+                                   " --profile " + profile + " > " + run + ".out 2> " + run +
+                                   ".err; echo $? > " + run + ".rc; } & echo $!");
+    const int launcher = std::stoi(bg.out);
+    // The agent joins once the set's processes run, as a user starts it after `vigil launch`.
+    for (int i = 0; i < 150 && !std::filesystem::exists(run + "/logs/logger.log"); ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    const auto agent =
+        test::RunShell(std::string(VIGIL_BINARY_DIR) +
+                       "/tools/external_agent_example/vigil_external_agent --id 2 --domain " +
+                       c.domain + " --profile " + profile + " --timeout 60");
+    for (int i = 0; i < 600 && kill(launcher, 0) == 0; ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    ASSERT_NE(kill(launcher, 0), 0) << "vigil launch did not finish";
+    const auto err = test::ReadTextFile(run + ".err");
+    if (attempt == 0 && err.find("not every participant joined") != std::string::npos) {
+      std::cerr << "start-up failed; trying once more:\n" << err << "\n";
+      continue;
+    }
+    EXPECT_EQ(agent.exit_code, 0) << agent.err;
+    ASSERT_EQ(test::ReadTextFile(run + ".rc"), "0\n") << err;
+    break;
+  }
   std::size_t states_of_2 = 0;
-  for (const auto& r : io::ReadRecording(dir.File("run/run.vrec")).records)
+  for (const auto& r : io::ReadRecording(run + "/run.vrec").records)
     states_of_2 += r.has_agent_state() && r.agent_state().agent() == 2;
   EXPECT_GT(states_of_2, 100u);
-  EXPECT_TRUE(test::EqualsInProcessRun(dir.File("run/run.vrec"), scenario,
+  EXPECT_TRUE(test::EqualsInProcessRun(run + "/run.vrec", scenario,
                                        {"--variant", c.variant, "--mission-time", "10"}));
 }
 
