@@ -178,6 +178,30 @@ TEST(ExternalAgentAlone, GivesUpAfterItsTimeoutNamingWhatIsMissing) {
       << agent.err;
 }
 
+// An external participant started before the set maps the domain's shared-memory ports, which can
+// leave the set's world undiscovered: the launcher names the process that holds them.
+TEST(ExternalAgentFirst, TheLauncherWarnsNamingTheProcessThatHoldsTheDomainsPorts) {
+  test::ScratchDir dir("dds-external-first");
+  const std::string profile = test::SourcePath("deploy/profiles/vigil.xml");
+  const auto agent_bg = test::RunShell(
+      std::string(VIGIL_BINARY_DIR) +
+      "/tools/external_agent_example/vigil_external_agent --id 2 --domain 169 --timeout 6 "
+      "--profile " +
+      profile + " > /dev/null 2>&1 & echo $!");
+  const int agent = std::stoi(agent_bg.out);
+  std::this_thread::sleep_for(std::chrono::seconds(1));  // it has joined the domain
+  const auto r = test::RunShell(std::string(VIGIL_CLI) + " launch " +
+                                test::SourcePath("sim/scenarios/visitation-team.json") +
+                                " --domain 169 --mission-time 1 --discovery-timeout 3 --insecure"
+                                " --external agent/2 --out " +
+                                dir.File("run") + " --profile " + profile);
+  kill(agent, SIGTERM);
+  EXPECT_NE(r.err.find("warning: process " + std::to_string(agent) +
+                       " (not of this set) already holds shared-memory ports of domain 169"),
+            std::string::npos)
+      << r.err;
+}
+
 // An agent/2 written against another DDS set-up, with two mistakes a foreign participant makes:
 // its AgentState writer is best-effort and volatile, and it registered the Clock type under a
 // name of its own. The set cannot start, and the world's failure says who differs, on which

@@ -232,7 +232,18 @@ int Launch(const std::vector<std::string>& args) {
   // What earlier killed sets left and nobody holds goes first (a newcomer on a dead process's
   // shared-memory port is not reliably discovered); then what this set creates is tracked.
   shm::RemoveLeftovers({}, 60.0);
-  shm::RemoveDomainPorts(domain);
+  std::set<int> holders;
+  shm::RemoveDomainPorts(domain, &holders);
+  if (!holders.empty()) {
+    // The one start-up failure seen with an external participant: it was started at the same
+    // moment as the set and held the domain's ports (docs/runtime.md, "Known limits").
+    std::cerr << "vigil launch: warning: process" << (holders.size() > 1 ? "es" : "");
+    for (const int pid : holders) std::cerr << " " << pid;
+    std::cerr << " (not of this set) already " << (holders.size() > 1 ? "hold" : "holds")
+              << " shared-memory ports of domain " << domain
+              << ": another set, or a participant started before this one. Fast DDS 2.9 may then "
+                 "not discover this set's world; start external participants after vigil launch\n";
+  }
   const auto shm_before = shm::Snapshot();
   // The launcher's own participant: it follows the Clock (to apply faults at their steps and to
   // learn whom the world dropped) and tells the world of deaths on vigil/Control.

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <system_error>
 
 #include <unistd.h>
@@ -21,10 +22,11 @@ bool IsFastDds(const std::string& name) {
   return false;
 }
 
-// Every /dev/shm path some live process (but this one when `ignore_self`) maps or holds open.
-std::set<std::string> InUse(bool ignore_self) {
+// Every /dev/shm path some live process (but this one when `ignore_self`) maps or holds open, with
+// the processes that do.
+std::map<std::string, std::set<int>> InUse(bool ignore_self) {
   const std::string self = std::to_string(getpid());
-  std::set<std::string> used;
+  std::map<std::string, std::set<int>> used;
   std::error_code ec;
   for (const auto& proc : fs::directory_iterator("/proc", ec)) {
     const std::string pid = proc.path().filename().string();
@@ -33,14 +35,15 @@ std::set<std::string> InUse(bool ignore_self) {
     std::ifstream maps(proc.path() / "maps");
     for (std::string line; std::getline(maps, line);) {
       const auto at = line.find("/dev/shm/");
-      if (at != std::string::npos) used.insert(fs::path(line.substr(at)).filename().string());
+      if (at != std::string::npos)
+        used[fs::path(line.substr(at)).filename().string()].insert(std::stoi(pid));
     }
     std::error_code ec2;
     for (const auto& fd : fs::directory_iterator(proc.path() / "fd", ec2)) {
       std::error_code ec3;
       const auto target = fs::read_symlink(fd.path(), ec3).string();
       if (!ec3 && target.rfind("/dev/shm/", 0) == 0)
-        used.insert(fs::path(target).filename().string());
+        used[fs::path(target).filename().string()].insert(std::stoi(pid));
     }
   }
   return used;
@@ -77,12 +80,11 @@ std::vector<std::string> RemoveLeftovers(const std::set<std::string>& before, do
   return held;
 }
 
-int RemoveDomainPorts(int domain) {
+int RemoveDomainPorts(int domain, std::set<int>* holders) {
   const int first = 7400 + 250 * domain;
-  const auto used = InUse(false);
+  const auto used = InUse(true);
   int removed = 0;
   for (const auto& n : Snapshot()) {
-    if (used.count(n)) continue;
     // "fastrtps_port<N>", "fastrtps_port<N>_el", "sem.fastrtps_port<N>_mutex", ...
     const auto at = n.find("fastrtps_port");
     if (at != 0 && n.rfind("sem.fastrtps_port", 0) != 0) continue;
@@ -92,6 +94,10 @@ int RemoveDomainPorts(int domain) {
     if (end == digits || (end < n.size() && n[end] != '_')) continue;
     const int port = std::stoi(n.substr(digits, end - digits));
     if (port < first || port >= first + 250) continue;
+    if (const auto u = used.find(n); u != used.end()) {
+      if (holders != nullptr) holders->insert(u->second.begin(), u->second.end());
+      continue;
+    }
     std::error_code ec;
     if (fs::remove(fs::path(kDir) / n, ec)) ++removed;
   }

@@ -27,7 +27,8 @@ std::vector<std::string> RemoveLeftovers(const std::set<std::string>& before, do
 /// + 249, the RTPS default mapping) that no process holds, whatever their age; returns how many.
 /// A participant outside the set (an external agent, a test's) maps the set's ports while it
 /// sends to them, so they outlive a set that failed to start; a new set on the same ports was
-/// then never discovered, not even by its own world.
-int RemoveDomainPorts(int domain);
+/// then never discovered, not even by its own world. The processes (but this one) that hold some
+/// of those files go to `holders` when given: a participant already on the domain.
+int RemoveDomainPorts(int domain, std::set<int>* holders = nullptr);
 
 }  // namespace vigil::shm
