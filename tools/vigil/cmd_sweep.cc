@@ -83,7 +83,8 @@ int RunSweepCommand(const std::vector<std::string>& args) {
            &runtime);
   p.Switch("quiet", "no progress line", &quiet);
   p.Parse(args);
-  if (!runtime.empty() && runtime != "central" && runtime != "decentralized")
+  sim::Variant variant = sim::Variant::kCentral;
+  if (!runtime.empty() && !sim::ParseVariant(runtime, &variant))
     throw cli::UsageError("--runtime: expected central or decentralized, got '" + runtime + "'");
   if (depths.empty())
     throw cli::UsageError("--depths: expected a comma-separated list of search depths > 0");
@@ -118,7 +119,7 @@ int RunSweepCommand(const std::vector<std::string>& args) {
   spec.planner_seconds = sc.planner_time_limit;
   if (!runtime.empty()) {
     auto mission = convert::LoadMissionSpec(scenario);
-    sim::ParseVariant(runtime, &mission.runtime.variant);
+    mission.runtime.variant = variant;
     spec.runtime = std::make_shared<const sim::MissionSpec>(std::move(mission));
     planner += "@" + runtime;  // the label of the rows and the plot's curve
   }
