@@ -1,6 +1,7 @@
 #include "sim/mission.h"
 
 #include "sim/pursuit/pursuit_runtime_mission.h"
+#include "sim/tours/tours_mission.h"
 #include "sim/visitation/visitation_mission.h"
 
 namespace vigil::sim {
@@ -17,6 +18,7 @@ const std::vector<std::unique_ptr<Mission>>& Missions() {
     auto* v = new std::vector<std::unique_ptr<Mission>>();
     v->push_back(std::make_unique<VisitationMission>());
     v->push_back(std::make_unique<PursuitRuntimeMission>());
+    v->push_back(std::make_unique<ToursMission>());
     return v;
   }();
   return *missions;

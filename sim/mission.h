@@ -56,7 +56,7 @@ class Mission {
   virtual Validation Validate(const MissionSpec& spec) const;
 };
 
-/// The mission named `name`, or nullptr. Known: "visitation-team", "pursuit".
+/// The mission named `name`, or nullptr. Known: "visitation-team", "pursuit", "tours".
 const Mission* FindMission(const std::string& name);
 /// Names of the known missions, for error messages.
 std::vector<std::string> MissionNames();

@@ -4,6 +4,7 @@
 #include <set>
 
 #include "sim/lockstep.h"
+#include "sim/msg/agent.h"
 
 namespace vigil::sim {
 
@@ -47,9 +48,23 @@ std::uint64_t MissionSpec::Steps() const {
 }
 
 Point2 MissionSpec::NodePosition(std::int32_t node) const {
+  if (const DepotSpec* d = DepotAt(node)) return d->position;
   if (node <= 0) return base;
   const int i = StationaryIndex(static_cast<std::uint32_t>(node));
   return i < 0 ? base : stationary[static_cast<std::size_t>(i)].position;
+}
+
+const DepotSpec* MissionSpec::DepotAt(std::int32_t node) const {
+  if (!IsDepotNode(node)) return nullptr;
+  for (const auto& d : depots)
+    if (DepotNode(d.id) == node) return &d;
+  return nullptr;
+}
+
+bool MissionSpec::IsNode(std::int32_t node) const {
+  if (node == kBaseNode) return has_base;
+  if (DepotAt(node) != nullptr) return true;
+  return node > 0 && StationaryIndex(static_cast<std::uint32_t>(node)) >= 0;
 }
 
 int MissionSpec::StationaryIndex(std::uint32_t id) const {
@@ -73,6 +88,11 @@ Validation MissionSpec::Validate() const {
     const auto& s = stationary[i];
     if (s.id < 1 || !ids.insert(s.id).second)
       return FieldError{FieldPath("stationary", i, "id"), "a unique id >= 1", std::to_string(s.id)};
+    if (s.id >= static_cast<std::uint32_t>(kDepotNodeBase))
+      return FieldError{
+          FieldPath("stationary", i, "id"),
+          "an id below " + std::to_string(kDepotNodeBase) + " (depot nodes start there)",
+          std::to_string(s.id)};
     if (!finite_pos(s.deadline))
       return FieldError{FieldPath("stationary", i, "deadline"), "a number > 0",
                         PrintNumber(s.deadline)};
@@ -101,9 +121,11 @@ Validation MissionSpec::Validate() const {
     if (m.fuel_capacity > 0 && (m.initial_fuel < 0 || m.initial_fuel > m.fuel_capacity))
       return FieldError{FieldPath("mobile", i, "initial_fuel"), "a number in [0, fuel_capacity]",
                         PrintNumber(m.initial_fuel)};
-    if (m.fuel_capacity > 0 && !has_base)
+    if (m.fuel_capacity > 0 && !has_base && depots.empty())
       return FieldError{"depots",
-                        "a depot with is_base = true (mobile agents have a fuel capacity)", "none"};
+                        "a base (is_base = true) or a priced depot (mobile agents have a fuel "
+                        "capacity)",
+                        "none"};
     if (m.start_node == 0 && !has_base)
       return FieldError{FieldPath("mobile", i, "start_stationary"),
                         "the id of a stationary agent (there is no base)", "0"};

@@ -28,6 +28,15 @@ struct StationarySpec {
   double deadline = 0.0;  ///< r_i
 };
 
+/// A priced fuel depot of §3.2 (a scenario `depots[]` entry that is not the base): node
+/// DepotNode(id). Refuelling takes no time; the agent buys what its command asks for.
+struct DepotSpec {
+  std::uint32_t id = 0;
+  std::string name;
+  Point2 position = Point2::Zero();
+  double price = 0.0;  ///< c_k per unit of fuel (>= 0)
+};
+
 struct MobileSpec {
   std::uint32_t id = 0;
   std::string name;
@@ -78,6 +87,8 @@ struct MissionSpec {
   std::vector<MobileSpec> mobile;
   bool has_base = false;
   Point2 base = Point2::Zero();
+  /// Priced depots (§3.2), scenario order; the base is not among them.
+  std::vector<DepotSpec> depots;
   RuntimeSpec runtime;
   /// The configuration of the mission `runtime.mission` names (its own struct, e.g.
   /// sim::VisitationConfig); null when the scenario gives none (the mission's defaults apply).
@@ -91,8 +102,13 @@ struct MissionSpec {
 
   /// Number of steps: ceil(mission_time / step).
   std::uint64_t Steps() const;
-  /// Position of a node (stationary id or kBaseNode).
+  /// Position of a node (stationary id, kBaseNode or a DepotNode()).
   Point2 NodePosition(std::int32_t node) const;
+  /// The depot of node `node`, or nullptr (not a depot node, or no such depot).
+  const DepotSpec* DepotAt(std::int32_t node) const;
+  /// True for the base (when there is one), every stationary id and every depot node: what a
+  /// command may name.
+  bool IsNode(std::int32_t node) const;
   /// Index of stationary `id` in `stationary`, or -1.
   int StationaryIndex(std::uint32_t id) const;
   const MobileSpec* Mobile(std::uint32_t id) const;

@@ -9,6 +9,19 @@ double RunMetrics::CaptureIndex() const {
   return (static_cast<double>(captured) - static_cast<double>(lost)) / intruders;
 }
 
+double RunMetrics::PeriodicCostRate() const {
+  if (purchases.empty()) return 0.0;
+  const Purchase& last = purchases.back();
+  std::vector<double> at;  // times of that agent's purchases at that depot
+  for (const auto& p : purchases)
+    if (p.agent == last.agent && p.node == last.node) at.push_back(p.time);
+  if (at.size() < 3 || !(last.time > at[1])) return 0.0;
+  double cost = 0.0;
+  for (const auto& p : purchases)
+    if (p.time > at[1] && p.time <= last.time) cost += p.cost;
+  return cost / (last.time - at[1]);
+}
+
 bool RunMetrics::AllVisited() const {
   return std::all_of(stationary.begin(), stationary.end(),
                      [](const StationaryMetrics& s) { return s.visits > 0; });
@@ -50,20 +63,24 @@ void MetricsAccumulator::Add(const Envelope& e) {
     } else if (ev->kind == EventKind::kDeadlineMissed && i >= 0) {
       ++m_.stationary[static_cast<std::size_t>(i)].missed;
       ++m_.missed_deadlines;
+    } else if (ev->kind == EventKind::kPurchase) {
+      m_.purchases.push_back({ev->time, ev->agent, ev->node, ev->value, ev->slack});
+      m_.fuel_cost += ev->slack;
+      agents_[ev->agent].fuel_cost += ev->slack;
     } else if (ev->kind == EventKind::kMission) {
       if (ev->text == kIntruderEnter) ++m_.intruders;
       if (ev->text == kIntruderCaptured) ++m_.captured;
       if (ev->text == kIntruderLost) ++m_.lost;
     }
   } else if (const auto* cmd = std::get_if<AgentCommand>(&e.payload)) {
-    const bool node = cmd->destination == kBaseNode ||
-                      (cmd->destination > 0 &&
-                       spec_.StationaryIndex(static_cast<std::uint32_t>(cmd->destination)) >= 0);
-    if (!node) ++m_.refused_commands;
+    bool ok = spec_.IsNode(cmd->destination);
+    for (const auto& leg : cmd->then) ok = ok && spec_.IsNode(leg.node);
+    if (!ok) ++m_.refused_commands;
   } else if (const auto* a = std::get_if<AgentState>(&e.payload)) {
     auto& am = agents_[a->agent];
     am.id = a->agent;
     am.fuel_used = a->fuel_used;
+    am.fuel_bought = a->fuel_bought;
     am.distance = a->distance;
     am.refuels = a->refuels;
     am.out_of_fuel = a->out_of_fuel;

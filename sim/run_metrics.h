@@ -25,8 +25,18 @@ struct StationaryMetrics {
 struct AgentMetrics {
   std::uint32_t id = 0;
   double fuel_used = 0.0, distance = 0.0;
+  double fuel_bought = 0.0;  ///< at depots and the base
+  double fuel_cost = 0.0;    ///< paid at priced depots (§3.2)
   std::uint32_t refuels = 0;
   bool out_of_fuel = false;
+};
+
+/// One fuel purchase at a priced depot (MissionEvent kPurchase).
+struct Purchase {
+  double time = 0.0;
+  std::uint32_t agent = 0;
+  std::int32_t node = 0;  ///< DepotNode(depot id)
+  double amount = 0.0, cost = 0.0;
 };
 
 struct RunMetrics {
@@ -41,12 +51,22 @@ struct RunMetrics {
   std::uint32_t intruders = 0, captured = 0, lost = 0;
   /// Agents that ran dry (AgentState::out_of_fuel; the world records a kOutOfFuel event).
   std::uint32_t out_of_fuel = 0;
-  /// Commands naming no node (neither the base nor a stationary agent): the agent refuses them.
+  /// Every purchase at a priced depot, in time order, and what they cost together.
+  std::vector<Purchase> purchases;
+  double fuel_cost = 0.0;
+  /// Commands naming a node that does not exist (as destination or on their route): the agent
+  /// refuses them.
   std::uint32_t refused_commands = 0;
 
   bool AllVisited() const;
   /// (captured - lost) / intruders, the seed's capture index (§3.3.7); 0 without intruders.
   double CaptureIndex() const;
+  /// The fuel cost per unit time of the periodic regime (3.35): what every agent paid after the
+  /// second purchase at the depot of the last purchase (by the agent that made it), up to and
+  /// including that last one, over the time between the two. For a periodic schedule that visits
+  /// that depot once a period this spans whole periods and leaves the first period (the start,
+  /// from the initial fuel) out. 0 with fewer than three such purchases.
+  double PeriodicCostRate() const;
 };
 
 class MetricsAccumulator {

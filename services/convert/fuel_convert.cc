@@ -41,16 +41,23 @@ FuelScenario FuelScenarioFromProto(const pb::Scenario& s, const std::string& fil
                          "expected seconds >= 0, got " + PrintNumber(f.time_budget()));
   }
   out.time_budget = f.time_budget();
-  fuel::SearchBounds& b = out.options;
+  if (auto e = p.Validate()) throw io::InputError(file, ToFileIndex(*e, sensors));
+  out.options = FuelBoundsFromProto(s, file);
+  return out;
+}
+
+fuel::SearchBounds FuelBoundsFromProto(const pb::Scenario& s, const std::string& file) {
+  const auto& f = s.fuel();
+  fuel::SearchBounds b;
   b.max_tours = f.max_tours();
   b.max_tour_visits = f.max_tour_visits();
+  const std::size_t locations = SensorEntries(s).size() + static_cast<std::size_t>(s.depots_size());
   b.max_cycle_length = f.skip_cyclic_search()     ? 0
                        : f.max_cycle_length() > 0 ? f.max_cycle_length()
-                                                  : p.objects.size() + p.depots.size() + 2;
+                                                  : locations + 2;
   b.lookahead = !f.seed_pruning_only();
-  if (auto e = p.Validate()) throw io::InputError(file, ToFileIndex(*e, sensors));
   if (auto e = b.Validate()) throw io::InputError(file, *e);
-  return out;
+  return b;
 }
 
 FuelScenario LoadFuelScenario(const std::string& path) {

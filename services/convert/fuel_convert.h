@@ -22,6 +22,10 @@ struct FuelScenario {
 /// A missing fuel.max_cycle_length means n + q + 2 visits (0 with fuel.skip_cyclic_search).
 FuelScenario FuelScenarioFromProto(const pb::Scenario& scenario, const std::string& file);
 
+/// The search bounds of section `fuel` (time budget aside); throws io::InputError on bad ones.
+/// A missing max_cycle_length means n + q + 2 visits (0 with fuel.skip_cyclic_search).
+fuel::SearchBounds FuelBoundsFromProto(const pb::Scenario& scenario, const std::string& file);
+
 /// Reads `path` (strict JSON) and converts it.
 FuelScenario LoadFuelScenario(const std::string& path);
 

@@ -2,20 +2,36 @@
 
 #include <memory>
 
+#include "services/convert/fuel_convert.h"
 #include "services/convert/pursuit_convert.h"
 #include "sim/pursuit/pursuit_setup.h"
+#include "sim/tours/tours_config.h"
 #include "sim/visitation/visitation_config.h"
 
 namespace vigil::convert {
 
 namespace {
 
-// visitation-team: `runtime.heuristic` (absent: edf) and `runtime.fuel_reserve`.
-void ReadVisitationConfig(const pb::Scenario& sc, const std::string&, sim::MissionSpec* spec) {
-  auto config = std::make_shared<sim::VisitationConfig>();
+void ReadHeuristic(const pb::Scenario& sc, sim::VisitationConfig* config) {
   const auto& r = sc.runtime();
   if (!r.heuristic().empty()) config->heuristic = r.heuristic();
   config->fuel_reserve = r.fuel_reserve();
+}
+
+// visitation-team: `runtime.heuristic` (absent: edf) and `runtime.fuel_reserve`.
+void ReadVisitationConfig(const pb::Scenario& sc, const std::string&, sim::MissionSpec* spec) {
+  auto config = std::make_shared<sim::VisitationConfig>();
+  ReadHeuristic(sc, config.get());
+  spec->config = std::move(config);
+}
+
+// tours: those two, `runtime.plan` (absent: online) and the `fuel` section's search bounds
+// (read as `vigil tours` reads them).
+void ReadToursConfig(const pb::Scenario& sc, const std::string& source, sim::MissionSpec* spec) {
+  auto config = std::make_shared<sim::ToursConfig>();
+  ReadHeuristic(sc, config.get());
+  if (!sc.runtime().plan().empty()) config->plan = sc.runtime().plan();
+  config->bounds = FuelBoundsFromProto(sc, source);
   spec->config = std::move(config);
 }
 
@@ -41,6 +57,7 @@ const std::vector<MissionConfigEntry>& MissionConfigReaders() {
   static const std::vector<MissionConfigEntry> readers = {
       {"visitation-team", &ReadVisitationConfig},
       {"pursuit", &ReadPursuitConfig},
+      {"tours", &ReadToursConfig},
   };
   return readers;
 }

@@ -1,5 +1,8 @@
 #include "services/convert/runtime_convert.h"
 
+#include <cmath>
+#include <set>
+
 #include "sim/lockstep.h"
 
 #include "services/convert/mission_configs.h"
@@ -20,9 +23,26 @@ sim::MissionSpec ToMissionSpec(const pb::Scenario& sc, const std::string& source
     s.stationary.push_back(
         {st.id(), st.name(), Point2(st.position().x(), st.position().y()), st.deadline()});
   }
+  std::set<std::uint32_t> depot_ids;
   for (int i = 0; i < sc.depots_size(); ++i) {
     const auto& d = sc.depots(i);
-    if (!d.is_base()) continue;
+    const auto at = static_cast<std::size_t>(i);
+    if (!std::isfinite(d.position().x()) || !std::isfinite(d.position().y()))
+      throw io::InputError(source, FieldPath("depots", at, "position"),
+                           "expected finite coordinates");
+    if (!d.is_base()) {
+      if (d.id() < 1 || d.id() >= static_cast<std::uint32_t>(sim::kDepotNodeBase) ||
+          !depot_ids.insert(d.id()).second)
+        throw io::InputError(source, FieldPath("depots", at, "id"),
+                             "expected an id unique among the depots, >= 1 and below " +
+                                 std::to_string(sim::kDepotNodeBase) + ", got " +
+                                 std::to_string(d.id()));
+      if (!std::isfinite(d.price()) || d.price() < 0)
+        throw io::InputError(source, FieldPath("depots", at, "price"),
+                             "expected a price >= 0, got " + PrintNumber(d.price()));
+      s.depots.push_back({d.id(), d.name(), Point2(d.position().x(), d.position().y()), d.price()});
+      continue;
+    }
     if (s.has_base)
       throw io::InputError(source, FieldPath("depots", static_cast<std::size_t>(i), "is_base"),
                            "expected a single base, found a second one");

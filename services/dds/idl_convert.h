@@ -48,8 +48,9 @@ sim::Envelope FromIdl(const vigil_idl::PursuitBelief& m);
 /// 3: every writer publishes in the partition named like its participant, readers check it;
 /// 4: topic 8, vigil/PursuitBelief, so Clock.expected and StepDone.published have 9 counts;
 /// 5: the join handshake, Control events "joining", "matched" and "awaited", and the members'
-/// topic vigil/ControlReply).
-inline constexpr std::uint32_t kProtocolVersion = 5;
+/// topic vigil/ControlReply; 6: priced depots: AgentState.fuel_bought, AgentCommand.fuel_target,
+/// MissionConfig.depots, depot nodes 1000000 + id and MissionEvent kind 8, "purchase").
+inline constexpr std::uint32_t kProtocolVersion = 6;
 
 /// The run's configuration as the world announces it (MissionConfig topic).
 struct RunConfig {

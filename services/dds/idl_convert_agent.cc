@@ -23,6 +23,7 @@ vigil_idl::AgentState AgentToIdl(const sim::AgentState& m) {
   d.fuel_used(m.fuel_used);
   d.distance(m.distance);
   d.command_latency_ns(m.command_latency_ns);
+  d.fuel_bought(m.fuel_bought);
   return d;
 }
 
@@ -32,6 +33,12 @@ vigil_idl::AgentCommand ToIdl(const sim::Envelope& e, const sim::AgentCommand& m
   d.agent(m.agent);
   d.destination(m.destination);
   d.sent_wall_ns(m.sent_wall_ns);
+  d.fuel_target(m.fuel_target);
+  for (const auto& w : m.then) {
+    vigil_idl::Waypoint x;
+    x.node(w.node), x.fuel_target(w.fuel_target);
+    d.then().push_back(x);
+  }
   return d;
 }
 
@@ -55,13 +62,16 @@ sim::AgentState AgentFromIdl(const vigil_idl::AgentState& d) {
                          d.refuels(),
                          d.fuel_used(),
                          d.distance(),
-                         d.command_latency_ns()};
+                         d.command_latency_ns(),
+                         d.fuel_bought()};
 }
 
 sim::Envelope FromIdl(const vigil_idl::AgentCommand& d) {
   sim::Envelope e;
   StampFromIdl(d.stamp(), &e);
-  e.payload = sim::AgentCommand{d.agent(), d.destination(), d.sent_wall_ns()};
+  sim::AgentCommand c{d.agent(), d.destination(), d.sent_wall_ns(), d.fuel_target(), {}};
+  for (const auto& w : d.then()) c.then.push_back({w.node(), w.fuel_target()});
+  e.payload = std::move(c);
   return e;
 }
 

@@ -69,6 +69,11 @@ vigil_idl::MissionConfig ConfigToIdl(const RunConfig& c, const sim::MissionSpec&
         n.start_node(m.start_node);
     d.mobile().push_back(n);
   }
+  for (const auto& k : spec.depots) {
+    vigil_idl::DepotConfig n;
+    n.id(k.id), n.x(k.position.x()), n.y(k.position.y()), n.price(k.price);
+    d.depots().push_back(n);
+  }
   return d;
 }
 

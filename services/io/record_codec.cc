@@ -21,6 +21,7 @@ void AgentToPb(const sim::AgentState& s, pb::AgentStatePb* p) {
   p->set_needs_command(s.needs_command), p->set_out_of_fuel(s.out_of_fuel);
   p->set_refuels(s.refuels), p->set_fuel_used(s.fuel_used), p->set_distance(s.distance);
   p->set_command_latency_ns(s.command_latency_ns);
+  p->set_fuel_bought(s.fuel_bought);
 }
 
 sim::AgentState AgentFromPb(const pb::AgentStatePb& p) {
@@ -36,7 +37,8 @@ sim::AgentState AgentFromPb(const pb::AgentStatePb& p) {
                          p.refuels(),
                          p.fuel_used(),
                          p.distance(),
-                         p.command_latency_ns()};
+                         p.command_latency_ns(),
+                         p.fuel_bought()};
 }
 
 struct ToPb {
@@ -59,6 +61,11 @@ struct ToPb {
   void operator()(const sim::AgentCommand& c) const {
     auto* p = r->mutable_agent_command();
     p->set_agent(c.agent), p->set_destination(c.destination), p->set_sent_wall_ns(c.sent_wall_ns);
+    p->set_fuel_target(c.fuel_target);
+    for (const auto& w : c.then) {
+      auto* x = p->add_then();
+      x->set_node(w.node), x->set_fuel_target(w.fuel_target);
+    }
   }
   void operator()(const sim::SensorQuery& q) const {
     auto* p = r->mutable_sensor_query();
@@ -130,7 +137,9 @@ bool FromRecord(const pb::Record& r, sim::Envelope* e) {
     }
     case pb::Record::kAgentCommand: {
       const auto& p = r.agent_command();
-      e->payload = sim::AgentCommand{p.agent(), p.destination(), p.sent_wall_ns()};
+      sim::AgentCommand c{p.agent(), p.destination(), p.sent_wall_ns(), p.fuel_target(), {}};
+      for (const auto& w : p.then()) c.then.push_back({w.node(), w.fuel_target()});
+      e->payload = std::move(c);
       return true;
     }
     case pb::Record::kSensorQuery: {

@@ -57,15 +57,30 @@ void AgentComponent::Burn(double duration) {
   s_.fuel_used += f;
 }
 
-bool AgentComponent::IsNode(std::int32_t node) const {
-  return node == kBaseNode ||
-         (node > 0 && spec_.StationaryIndex(static_cast<std::uint32_t>(node)) >= 0);
+void AgentComponent::Refuel(double target) {
+  if (me_.fuel_capacity <= 0) return;
+  const double level = target > 0 ? std::min(target, me_.fuel_capacity) : me_.fuel_capacity;
+  const double amount = std::max(0.0, level - s_.fuel);
+  s_.fuel += amount;
+  s_.fuel_bought += amount;
+}
+
+bool AgentComponent::Accept(const AgentCommand& c) {
+  if (!spec_.IsNode(c.destination)) return false;
+  for (const auto& w : c.then)
+    if (!spec_.IsNode(w.node)) return false;
+  s_.destination = c.destination;
+  fuel_target_ = c.fuel_target;
+  route_.assign(c.then.begin(), c.then.end());
+  return true;
 }
 
 bool AgentComponent::Advance(double t0, double dt) {
   if (s_.out_of_fuel) return false;
   if (s_.destination == kNoNode) {
-    if (s_.at != kBaseNode) Burn(dt);  // waiting away from the base burns fuel (3.40)
+    // Waiting away from the base burns fuel (3.40); at a depot, as at the base, the agent is on
+    // the ground.
+    if (s_.at != kBaseNode && !IsDepotNode(s_.at)) Burn(dt);
     return false;
   }
   const Point2 pos(s_.x, s_.y);
@@ -97,8 +112,9 @@ bool AgentComponent::Advance(double t0, double dt) {
   s_.at = s_.destination;
   s_.destination = kNoNode;
   s_.arrival_time = t0 + fly;
-  if (s_.at == kBaseNode) {
-    if (me_.fuel_capacity > 0) s_.fuel = me_.fuel_capacity;
+  if (s_.at == kBaseNode || IsDepotNode(s_.at)) {
+    // The base fills the tank; a depot sells what the command asked for (§3.2: no time taken).
+    Refuel(s_.at == kBaseNode ? 0.0 : fuel_target_);
     ++s_.refuels;
     return false;
   }
@@ -130,18 +146,24 @@ void AgentComponent::Step(const StepContext& ctx, std::span<const Envelope> inbo
     const auto team = k.Waiting();
     if (waiting || (coordinator_->DecideChangesState() && !team.empty()))
       for (const auto& c : coordinator_->Decide(k, team))
-        if (waiting && c.agent == me_.id) s_.destination = c.destination;
+        if (waiting && c.agent == me_.id) Accept(c);
   } else {
     for (const auto& e : inbox) {
       const auto* c = std::get_if<AgentCommand>(&e.payload);
       if (c == nullptr || c->agent != me_.id || s_.out_of_fuel) continue;
       // No such node: refused, not flown (the command is in the recording; the run metrics
       // count it as refused).
-      if (!IsNode(c->destination)) continue;
-      s_.destination = c->destination;
+      if (!Accept(*c)) continue;
       if (c->sent_wall_ns > 0 && e.rx_wall_ns > 0)
         s_.command_latency_ns = e.rx_wall_ns - c->sent_wall_ns;
     }
+  }
+  // At a node of a route: depart for its next leg now (the state still shows the visit).
+  while (s_.destination == kNoNode && s_.at != kNoNode && !route_.empty() && !s_.out_of_fuel) {
+    s_.destination = route_.front().node;
+    fuel_target_ = route_.front().fuel_target;
+    route_.pop_front();
+    if (s_.destination == s_.at) s_.destination = kNoNode;  // a leg to where it is: done
   }
   if (s_.destination == s_.at && s_.at != kNoNode) s_.destination = kNoNode;  // already there
   s_.needs_command = s_.at != kNoNode && s_.destination == kNoNode && !s_.out_of_fuel;

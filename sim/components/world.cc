@@ -1,5 +1,7 @@
 #include "sim/components/world.h"
 
+#include <algorithm>
+
 #include "sim/lockstep.h"
 
 namespace vigil::sim {
@@ -46,6 +48,14 @@ void WorldComponent::Step(const StepContext& ctx, std::span<const Envelope> inbo
       out.Publish(MissionEvent{EventKind::kRefuel, s->agent, kBaseNode, s->arrival_time,
                                static_cast<double>(s->refuels), 0.0, ""});
     }
+    double& bought = bought_[s->agent];
+    if (const DepotSpec* d = spec_.DepotAt(s->at); d != nullptr && arrived) {
+      // The agent bought fuel_bought - bought on arrival: the world prices it (§3.2, 3.34).
+      const double amount = std::max(0.0, s->fuel_bought - bought);
+      out.Publish(MissionEvent{EventKind::kPurchase, s->agent, s->at, s->arrival_time, amount,
+                               amount * d->price, d->name});
+    }
+    bought = s->fuel_bought;
     const int i = s->at > 0 ? spec_.StationaryIndex(static_cast<std::uint32_t>(s->at)) : -1;
     if (i >= 0) {
       const auto u = static_cast<std::size_t>(i);

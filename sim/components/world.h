@@ -2,7 +2,8 @@
 /// \file
 /// The world's ground truth: from the agents' states it keeps the slack time of every stationary
 /// agent (3.41: reset to r_i while an agent is at it, decreasing at rate 1 otherwise), reports
-/// visits, refuels and missed deadlines, and runs the mission's extra ground truth.
+/// visits, refuels, fuel purchases at priced depots (with their price) and missed deadlines, and
+/// runs the mission's extra ground truth.
 
 #include <map>
 #include <memory>
@@ -32,6 +33,7 @@ class WorldComponent : public Component {
   std::vector<bool> missed_;
   std::map<std::uint32_t, std::pair<std::int32_t, double>> last_arrival_;
   std::map<std::uint32_t, bool> dry_;
+  std::map<std::uint32_t, double> bought_;  ///< AgentState::fuel_bought last seen, per agent
 };
 
 }  // namespace vigil::sim

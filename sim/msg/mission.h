@@ -28,14 +28,15 @@ enum class EventKind : std::uint8_t {
   kParticipantLost = 5,    ///< text = the participant; its samples of the previous step dropped
   kParticipantJoined = 6,  ///< text = the participant; it takes part from this step on
   kVariantChanged = 7,     ///< text = the variant now flown and why ("decentralized: planner lost")
+  kPurchase = 8,  ///< agent bought fuel at depot `node` (§3.2); value = fuel, slack = price paid
 };
-inline constexpr EventKind kLastEventKind = EventKind::kVariantChanged;
+inline constexpr EventKind kLastEventKind = EventKind::kPurchase;
 
 /// The one name of each event kind, for people: the view's event log (`kind`), the Foxglove log
 /// line of `vigil record export --mcap` and anything else that prints a kind. "visit", "refuel",
 /// "deadline missed", "out of fuel", "mission" (what happened is in the event's text),
-/// "participant lost", "participant joined", "variant changed"; "event" for a value outside the
-/// enum (a newer recording).
+/// "participant lost", "participant joined", "variant changed", "purchase"; "event" for a value
+/// outside the enum (a newer recording).
 constexpr const char* EventKindName(EventKind kind) {
   switch (kind) {
     case EventKind::kVisit:
@@ -54,6 +55,8 @@ constexpr const char* EventKindName(EventKind kind) {
       return "participant joined";
     case EventKind::kVariantChanged:
       return "variant changed";
+    case EventKind::kPurchase:
+      return "purchase";
   }
   return "event";
 }

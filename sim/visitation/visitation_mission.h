@@ -2,13 +2,34 @@
 /// \file
 /// The visitation-team mission (§3.1 heuristics flown by m agents with fuel and a base, §3.3.1):
 /// no ground truth besides the agents, sensors that detect nothing, and a Coordinator that sends
-/// each waiting agent to the heuristic's choice among unclaimed objects, or to the base when the
-/// fuel would not last to the choice and back to the base.
+/// each waiting agent to the heuristic's choice among unclaimed objects, or to refuel when the
+/// fuel would not last to the choice and on to the nearest refuelling place (the base, or a
+/// priced depot of the tours mission).
+
+#include <utility>
+#include <vector>
 
 #include "sim/mission.h"
+#include "sim/msg/agent.h"
 #include "sim/visitation/visitation_config.h"
 
 namespace vigil::sim {
+
+/// Where an agent can take on fuel: the base (free) and the priced depots (§3.2).
+struct RefuelPlace {
+  std::int32_t node = kNoNode;
+  Point2 position = Point2::Zero();
+  double price = 0.0;
+};
+/// The base (when there is one) and every depot of `spec`, in that order.
+std::vector<RefuelPlace> RefuelPlaces(const MissionSpec& spec);
+/// The place nearest to `from` and its distance (kNoNode and infinity when there is none).
+std::pair<std::int32_t, double> NearestPlace(const std::vector<RefuelPlace>& places,
+                                             const Point2& from);
+/// The cheapest place within `range` of `from` (ties: the nearest), or the nearest place when
+/// none is in range.
+std::int32_t CheapestReachable(const std::vector<RefuelPlace>& places, const Point2& from,
+                               double range);
 
 class VisitationCoordinator : public Coordinator {
  public:

@@ -55,27 +55,50 @@ TEST(CycloneAgent, FliesAgent2OfACentralSetAndTheRecordingEqualsTheInProcessRun)
 #endif
 }
 
+#ifdef VIGIL_CYCLONE_AGENT
+/// Launches `scenario` (central) with agent/ID external, flies it with the Cyclone agent, checks
+/// both ended well and that the recording equals the in-process run; returns the recording.
+io::Recording FlyWithCyclone(const std::string& name, int domain, const std::string& scenario,
+                             const std::string& id, const std::string& mission_time) {
+  test::ScratchDir dir(name);
+  const int launcher = test::LaunchInBackground(
+      dir, domain, mission_time, " --variant central --external agent/" + id, scenario);
+  const auto agent = test::RunShell(std::string(VIGIL_CYCLONE_AGENT) + " --id " + id +
+                                    " --domain " + std::to_string(domain) + " --timeout 120");
+  EXPECT_EQ(test::WaitExit(launcher, 180), 0) << "vigil launch did not finish";
+  EXPECT_EQ(agent.exit_code, 0) << agent.err;
+  EXPECT_EQ(test::LaunchExitCode(dir), 0) << test::SetLogs(dir);
+  EXPECT_TRUE(test::EqualsInProcessRun(dir.File("run.vrec"), scenario,
+                                       {"--variant", "central", "--mission-time", mission_time}));
+  return io::ReadRecording(dir.File("run.vrec"));
+}
+#endif
+
 // The same agent in the pursuit mission: the planner's commands are all it needs there too.
 TEST(CycloneAgent, FliesAgent2OfACentralPursuitSetAndTheRecordingEqualsTheInProcessRun) {
 #ifndef VIGIL_CYCLONE_AGENT
   GTEST_SKIP() << "Cyclone DDS (cyclonedds-dev, cyclonedds-tools) was not found at configure time";
 #else
-  constexpr int kPursuitDomain = 168;
-  const std::string scenario = "sim/scenarios/pursuit-A2.json";
-  test::ScratchDir dir("dds-cyclone-pursuit");
-  const int launcher = test::LaunchInBackground(dir, kPursuitDomain, "10",
-                                                " --variant central --external agent/2", scenario);
-  const auto agent = test::RunShell(std::string(VIGIL_CYCLONE_AGENT) + " --id 2 --domain " +
-                                    std::to_string(kPursuitDomain) + " --timeout 120");
-  ASSERT_EQ(test::WaitExit(launcher, 180), 0) << "vigil launch did not finish";
-  EXPECT_EQ(agent.exit_code, 0) << agent.err;
-  ASSERT_EQ(test::LaunchExitCode(dir), 0) << test::SetLogs(dir);
+  const auto rec =
+      FlyWithCyclone("dds-cyclone-pursuit", 168, "sim/scenarios/pursuit-A2.json", "2", "10");
   std::size_t queries_of_2 = 0;
-  for (const auto& r : io::ReadRecording(dir.File("run.vrec")).records)
+  for (const auto& r : rec.records)
     queries_of_2 += r.has_sensor_query() && r.sensor_query().agent() == 2;
   EXPECT_GT(queries_of_2, 1u);
-  EXPECT_TRUE(test::EqualsInProcessRun(dir.File("run.vrec"), scenario,
-                                       {"--variant", "central", "--mission-time", "10"}));
+#endif
+}
+
+// And in the tours mission: the schedule's routes and the purchases at priced depots (protocol 6).
+TEST(CycloneAgent, FliesTheToursScheduleAndTheRecordingEqualsTheInProcessRun) {
+#ifndef VIGIL_CYCLONE_AGENT
+  GTEST_SKIP() << "Cyclone DDS (cyclonedds-dev, cyclonedds-tools) was not found at configure time";
+#else
+  const auto rec =
+      FlyWithCyclone("dds-cyclone-tours", 177, "sim/scenarios/fuel-two-prices.json", "1", "25");
+  std::size_t purchases = 0;
+  for (const auto& r : rec.records)
+    purchases += r.has_mission_event() && r.mission_event().kind() == 8;
+  EXPECT_EQ(purchases, 2u) << "at E (t = 11) and K (t = 22)";
 #endif
 }
 

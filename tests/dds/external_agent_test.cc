@@ -100,12 +100,15 @@ TEST_P(ExternalAgent, JoinsACentralSetAsAgent2AndVisitsWhereThePlannerSendsIt) {
 }
 
 // The example in every variant and mission: central pursuit (it flies the pursuit planner's
-// commands), and decentralized visitation and pursuit (it decides with vigil's own Coordinator on
-// what it reads, as its teammates do). Each recording equals the in-process run's.
+// commands), decentralized visitation and pursuit (it decides with vigil's own Coordinator on
+// what it reads, as its teammates do), and the tours mission (it flies the schedule's routes and
+// buys fuel at the depots). Each recording equals the in-process run's.
 struct ExternalCase {
   const char* scenario;
   const char* variant;
   const char* domain;
+  const char* agent = "2";
+  const char* mission_time = "10";
 };
 class ExternalAgentIn : public ::testing::TestWithParam<ExternalCase> {};
 
@@ -120,19 +123,18 @@ TEST_P(ExternalAgentIn, EveryVariantAndMissionTheRecordingEqualsTheInProcessRun)
   std::string run;
   for (int attempt = 0; attempt < 2; ++attempt) {
     run = dir.File("run" + std::to_string(attempt));
-    const auto bg = test::RunShell("{ " + std::string(VIGIL_CLI) + " launch " + scenario +
-                                   " --variant " + c.variant + " --domain " + c.domain +
-                                   " --mission-time 10 --insecure --external agent/2 --out " + run +
-                                   " --profile " + profile + " > " + run + ".out 2> " + run +
-                                   ".err; echo $? > " + run + ".rc; } & echo $!");
+    const auto bg = test::RunShell(
+        "{ " + std::string(VIGIL_CLI) + " launch " + scenario + " --variant " + c.variant +
+        " --domain " + c.domain + " --mission-time " + c.mission_time +
+        " --insecure --external agent/" + c.agent + " --out " + run + " --profile " + profile +
+        " > " + run + ".out 2> " + run + ".err; echo $? > " + run + ".rc; } & echo $!");
     const int launcher = std::stoi(bg.out);
     // The agent joins once the set's processes run, as a user starts it after `vigil launch`.
     for (int i = 0; i < 150 && !std::filesystem::exists(run + "/logs/logger.log"); ++i)
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    const auto agent =
-        test::RunShell(std::string(VIGIL_BINARY_DIR) +
-                       "/tools/external_agent_example/vigil_external_agent --id 2 --domain " +
-                       c.domain + " --profile " + profile + " --timeout 60");
+    const auto agent = test::RunShell(
+        std::string(VIGIL_BINARY_DIR) + "/tools/external_agent_example/vigil_external_agent --id " +
+        c.agent + " --domain " + c.domain + " --profile " + profile + " --timeout 60");
     for (int i = 0; i < 600 && kill(launcher, 0) == 0; ++i)
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
     ASSERT_NE(kill(launcher, 0), 0) << "vigil launch did not finish";
@@ -145,25 +147,26 @@ TEST_P(ExternalAgentIn, EveryVariantAndMissionTheRecordingEqualsTheInProcessRun)
     ASSERT_EQ(test::ReadTextFile(run + ".rc"), "0\n") << err;
     break;
   }
-  std::size_t states_of_2 = 0;
+  std::size_t states_of_agent = 0;
   for (const auto& r : io::ReadRecording(run + "/run.vrec").records)
-    states_of_2 += r.has_agent_state() && r.agent_state().agent() == 2;
-  EXPECT_GT(states_of_2, 100u);
+    states_of_agent += r.has_agent_state() && r.agent_state().agent() == std::stoul(c.agent);
+  EXPECT_GT(states_of_agent, 100u);
   EXPECT_TRUE(test::EqualsInProcessRun(run + "/run.vrec", scenario,
-                                       {"--variant", c.variant, "--mission-time", "10"}));
+                                       {"--variant", c.variant, "--mission-time", c.mission_time}));
 }
 
-INSTANTIATE_TEST_SUITE_P(Cases, ExternalAgentIn,
-                         ::testing::Values(ExternalCase{"pursuit-A2.json", "central", "165"},
-                                           ExternalCase{"visitation-team.json", "decentralized",
-                                                        "166"},
-                                           ExternalCase{"pursuit-B2.json", "decentralized", "167"}),
-                         [](const auto& p) {
-                           std::string n = std::string(p.param.scenario) + "_" + p.param.variant;
-                           for (auto& ch : n)
-                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-                           return n;
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Cases, ExternalAgentIn,
+    ::testing::Values(ExternalCase{"pursuit-A2.json", "central", "165"},
+                      ExternalCase{"visitation-team.json", "decentralized", "166"},
+                      ExternalCase{"pursuit-B2.json", "decentralized", "167"},
+                      ExternalCase{"fuel-two-prices.json", "central", "176", "1", "25"}),
+    [](const auto& p) {
+      std::string n = std::string(p.param.scenario) + "_" + p.param.variant;
+      for (auto& ch : n)
+        if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+      return n;
+    });
 
 // Alone on a domain it gives up after --timeout with a message and exit 1, and leaves cleanly
 // (a participant left to static destructors used to end it with a segmentation fault).

@@ -123,6 +123,25 @@ TEST(PursuitOverDds, TheDecentralizedSetFliesItAsOneProcessWould) {
                                  {"--variant", "decentralized", "--mission-time", "10"}));
 }
 
+// The tours mission: the planner sends the `vigil tours` schedule of fuel-two-prices as routes,
+// the agent buys fuel at the depots up to the schedule's levels, the world prices each purchase.
+// The recording of the process set is the in-process run's, purchases included.
+TEST(ToursOverDds, TheScheduleFlownBySeparateProcessesIsTheInProcessRun) {
+  const std::string scenario = "sim/scenarios/fuel-two-prices.json";
+  test::ScratchDir dir("dds-tours");
+  const auto r = Launch(dir, 175, "central", "45", scenario);
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err << SetLogs(dir);
+  const auto rec = io::ReadRecording(dir.File("run.vrec"));
+  ASSERT_TRUE(rec.has_end);
+  EXPECT_EQ(rec.end.reason(), "completed");
+  const auto spec = runsum::SpecOfRecording(rec, dir.File("run.vrec"));
+  const auto m = runsum::MetricsOfRecording(rec, spec);
+  EXPECT_GE(m.purchases.size(), 3u) << "E, K and E again within 45 time units";
+  EXPECT_EQ(m.missed_deadlines, 0u);
+  EXPECT_NE(r.out.find("schedule's rate:  1.3333"), std::string::npos) << r.out;
+  EXPECT_TRUE(EqualsInProcessRun(dir.File("run.vrec"), scenario, {"--mission-time", "45"}));
+}
+
 TEST(ProcessSetStop, SigintStopsEveryProcessAndClosesTheRecording) {
   test::ScratchDir dir("dds-sigint");
   const auto shm_before = ShmEntries();

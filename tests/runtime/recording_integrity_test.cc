@@ -103,7 +103,9 @@ TEST(RecordingIntegrity, VerifyNamesTheFirstBadRecordAndReadersNeedSalvage) {
   EXPECT_NE(ok.out.find("every checksum matches"), std::string::npos) << ok.out;
 
   std::string bytes = ReadBytes(path);
-  const std::size_t at = bytes.size() / 2;
+  // A byte halfway through the records (the header, with its scenario, is about half the file).
+  const std::size_t header_end = 8 + 8 + io::ParseRecording(bytes, path).header.ByteSizeLong() + 4;
+  const std::size_t at = header_end + (bytes.size() - header_end) / 2;
   bytes[at] = static_cast<char>(bytes[at] ^ 0x01);
   WriteBytes(path, bytes);
   const auto bad = test::RunVigil({"record", "verify", path});

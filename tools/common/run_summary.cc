@@ -11,6 +11,7 @@
 #include "services/convert/runtime_convert.h"
 #include "services/io/json_message.h"
 #include "services/io/record_codec.h"
+#include "sim/tours/tours_mission.h"
 #include "tools/common/output.h"
 
 namespace vigil::runsum {
@@ -31,6 +32,16 @@ sim::RunMetrics MetricsOfRecording(const io::Recording& rec, const sim::MissionS
 }
 
 namespace {
+/// The cost rate `vigil tours` reports for a tours run that flies its schedule; 0 otherwise.
+double ScheduleCostRate(const sim::MissionSpec& spec) {
+  const auto* c = spec.ConfigAs<sim::ToursConfig>();
+  if (c == nullptr || c->plan != "tours") return 0.0;
+  try {
+    return sim::SolveScheduleRoute(spec, 0.0).cost_rate;
+  } catch (const std::exception&) {
+    return 0.0;
+  }
+}
 std::string Fixed(double v, int p = 3) {
   std::ostringstream s;
   s << std::fixed << std::setprecision(p) << v;
@@ -66,6 +77,15 @@ void PrintSummary(std::ostream& os, const sim::MissionSpec& spec, const sim::Run
      << "  missed deadlines: " << m.missed_deadlines << "\n"
      << "  worst slack:      " << Fixed(m.worst_slack) << "\n"
      << "  fuel used:        " << Fixed(fuel) << "   refuels: " << refuels << "\n";
+  if (!m.purchases.empty()) {
+    double bought = 0.0;
+    for (const auto& p : m.purchases) bought += p.amount;
+    os << "  fuel bought:      " << Fixed(bought) << " in " << m.purchases.size()
+       << " purchases at depots, cost " << Fixed(m.fuel_cost)
+       << "   periodic cost rate: " << Fixed(m.PeriodicCostRate(), 4) << "\n";
+    if (const double rate = ScheduleCostRate(spec); rate > 0)
+      os << "  schedule's rate:  " << Fixed(rate, 4) << " (vigil tours, 3.35)\n";
+  }
   if (m.intruders > 0)
     os << "  intruders:        " << m.intruders << "   captured: " << m.captured
        << "   reached the base: " << m.lost << "   capture index: " << Fixed(m.CaptureIndex())
@@ -119,6 +139,10 @@ nlohmann::json SummaryJson(const sim::MissionSpec& spec, const sim::RunMetrics& 
   j["refuels"] = refuels;
   j["out_of_fuel"] = m.out_of_fuel;
   j["refused_commands"] = m.refused_commands;
+  j["purchases"] = m.purchases.size();
+  j["fuel_cost"] = m.fuel_cost;
+  j["periodic_cost_rate"] = m.PeriodicCostRate();
+  j["schedule_cost_rate"] = ScheduleCostRate(spec);
   j["all_visited"] = m.AllVisited();
   j["wall_seconds"] = t.wall_seconds;
   j["steps_per_second"] = t.wall_seconds > 0 ? static_cast<double>(t.steps) / t.wall_seconds : 0.0;

@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <deque>
 #include <functional>
 #include <map>
 #include <string>
@@ -29,7 +30,8 @@ volatile std::sig_atomic_t g_stop = 0;
 void Stop(int) { g_stop = 1; }
 
 // 5 added the join handshake on vigil/Control, which external participants are not asked to answer.
-constexpr std::uint32_t kProtocol = 5;
+constexpr std::uint32_t kProtocol = 6;
+constexpr std::int32_t kDepotNodes = 1000000;  // a priced depot is node 1000000 + its id
 constexpr std::uint64_t kReadyStep = ~std::uint64_t{0};
 constexpr int kTopicCount = 9;  // Clock=0, StepDone=1, AgentState=2, AgentCommand=3, SensorQuery=4
 constexpr int kDone = 1, kState = 2, kCommand = 3, kQuery = 4;
@@ -56,6 +58,8 @@ struct Order {
   std::uint32_t agent;
   std::int32_t destination;
   std::int64_t sent_wall_ns;
+  double fuel_target;  // at a depot: buy up to this level (0 = a full tank)
+  std::vector<std::pair<std::int32_t, double>> then;  // the route after it: node, fuel target
 };
 
 // What the agent knows of its run, copied out of the MissionConfig.
@@ -256,6 +260,10 @@ class Agent {
         const auto& n = c.stationary._buffer[i];
         run.where[static_cast<std::int32_t>(n.id)] = {n.x, n.y};
       }
+      for (std::uint32_t i = 0; i < c.depots._length; ++i) {
+        const auto& d = c.depots._buffer[i];
+        run.where[kDepotNodes + static_cast<std::int32_t>(d.id)] = {d.x, d.y};
+      }
       for (std::uint32_t i = 0; i < c.mobile._length; ++i)
         if (c.mobile._buffer[i].id == id_) run.me = c.mobile._buffer[i], run.found_me = true;
       for (std::uint32_t i = 0; i < c.participants._length; ++i)
@@ -269,7 +277,12 @@ class Agent {
       });
     if (command_ > 0)
       Drain<vigil_idl_AgentCommand>(command_, [&](const vigil_idl_AgentCommand& c) {
-        in_.orders[c.stamp.step].push_back({c.agent, c.destination, c.sent_wall_ns});
+        {
+          Order o{c.agent, c.destination, c.sent_wall_ns, c.fuel_target, {}};
+          for (std::uint32_t i = 0; i < c.then._length; ++i)
+            o.then.emplace_back(c.then._buffer[i].node, c.then._buffer[i].fuel_target);
+          in_.orders[c.stamp.step].push_back(std::move(o));
+        }
       });
   }
 
@@ -351,8 +364,17 @@ class Agent {
     return false;
   }
 
-  // Fuel for `seconds` of flight, or of waiting away from the base; a tank that runs dry stays
-  // at 0 and the agent is out of fuel (it stops where it is).
+  // Takes on fuel up to `target` (0 = a full tank), never beyond capacity.
+  void Refuel(vigil_idl_AgentState& s, double target) const {
+    const vigil_idl_MobileConfig& m = in_.run.me;
+    if (m.fuel_capacity <= 0) return;
+    const double level = target > 0 ? std::min(target, m.fuel_capacity) : m.fuel_capacity;
+    const double amount = std::max(0.0, level - s.fuel);
+    s.fuel += amount, s.fuel_bought += amount;
+  }
+
+  // Fuel for `seconds` of flight, or of waiting away from the base and the depots; a tank that runs
+  // dry stays at 0 and the agent is out of fuel (it stops where it is).
   void Burn(vigil_idl_AgentState& s, double seconds) const {
     const vigil_idl_MobileConfig& m = in_.run.me;
     if (m.fuel_capacity <= 0) return;
@@ -364,7 +386,8 @@ class Agent {
     s.fuel -= f, s.fuel_used += f;
   }
 
-  // Moves from t0 to t0 + dt: a straight line at constant speed, refuelled at the base. Returns
+  // Moves from t0 to t0 + dt: a straight line at constant speed, refuelled at the base and at
+  // the depots (up to the command's fuel_target). Returns
   // whether a stationary agent was reached. The arithmetic is the one the in-process agent does,
   // operation for operation, so that the recording is the same to the last bit
   // (docs/protocol.md, "Other DDS implementations").
@@ -373,7 +396,7 @@ class Agent {
     const double dt = in_.run.dt;
     if (s.out_of_fuel) return false;
     if (s.destination < 0) {
-      if (s.at != 0) Burn(s, dt);
+      if (s.at != 0 && s.at < kDepotNodes) Burn(s, dt);  // on the ground at the base and depots
       return false;
     }
     const auto [gx, gy] = in_.run.where.at(s.destination);
@@ -396,8 +419,8 @@ class Agent {
     }
     s.x = gx, s.y = gy, s.at = s.destination, s.destination = -1;
     s.arrival_time = t0 + flown;
-    if (s.at == 0) {
-      if (m.fuel_capacity > 0) s.fuel = m.fuel_capacity;
+    if (s.at == 0 || s.at > kDepotNodes) {
+      Refuel(s, s.at == 0 ? 0.0 : fuel_target_);
       ++s.refuels;
       return false;
     }
@@ -437,8 +460,18 @@ class Agent {
         for (const Order& o : orders) {
           // A command naming no node is refused (it stays in the recording, the metrics count it).
           if (o.agent != id_ || s.out_of_fuel || !in_.run.where.count(o.destination)) continue;
-          s.destination = o.destination;
+          bool known = true;
+          for (const auto& w : o.then) known = known && in_.run.where.count(w.first) > 0;
+          if (!known) continue;
+          s.destination = o.destination, fuel_target_ = o.fuel_target;
+          route_.assign(o.then.begin(), o.then.end());
           if (o.sent_wall_ns > 0) s.command_latency_ns = NowNs() - o.sent_wall_ns;
+        }
+        // On a node of a route: depart for the next leg in this step (the state shows the visit).
+        while (s.destination < 0 && s.at >= 0 && !route_.empty() && !s.out_of_fuel) {
+          s.destination = route_.front().first, fuel_target_ = route_.front().second;
+          route_.pop_front();
+          if (s.destination == s.at) s.destination = -1;
         }
         if (s.destination == s.at && s.at >= 0) s.destination = -1;  // already there
         s.needs_command = s.at >= 0 && s.destination < 0 && !s.out_of_fuel;
@@ -464,6 +497,8 @@ class Agent {
   const unsigned id_;
   const int domain_;
   const double timeout_;
+  double fuel_target_ = 0.0;                           // of the leg being flown
+  std::deque<std::pair<std::int32_t, double>> route_;  // the legs after it
   const std::string name_;
   dds_entity_t participant_ = 0, publisher_ = 0, subscriber_ = 0, waitset_ = 0;
   dds_entity_t config_ = 0, clock_ = 0, command_ = 0, state_ = 0, query_ = 0, done_ = 0;

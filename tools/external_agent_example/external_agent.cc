@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <deque>
 #include <functional>
 #include <future>
 #include <map>
@@ -59,7 +60,7 @@ enum {
   kTopics = 9  // protocol 4: Clock, StepDone, ..., MissionEvent, PursuitBelief
 };
 // 5 added the join handshake on vigil/Control, which external participants are not asked to answer.
-const std::uint32_t kProtocol = 5;
+const std::uint32_t kProtocol = 6;
 
 // What the readers received, guarded by one mutex.
 struct Inbox {
@@ -270,6 +271,9 @@ int main(int argc, char** argv) {
     std::map<int, std::pair<double, double>> node;  // id -> position; 0 = base
     node[0] = {cfg.base_x(), cfg.base_y()};
     for (const auto& s : cfg.stationary()) node[static_cast<int>(s.id())] = {s.x(), s.y()};
+    constexpr int kDepotNodes = 1000000;  // a priced depot is node 1000000 + its id (protocol 6)
+    for (const auto& d : cfg.depots())
+      node[kDepotNodes + static_cast<int>(d.id())] = {d.x(), d.y()};
     int sensors = 0;
     for (const auto& p : cfg.participants()) sensors += p.rfind("sensor/", 0) == 0;
 
@@ -371,12 +375,22 @@ int main(int argc, char** argv) {
     }
 
     // The agent: straight lines at constant speed, fuel burnt in flight and while waiting away from
-    // the base, refuelled at the base.
+    // the base and the depots, refuelled at the base, buying fuel at a depot up to the command's
+    // fuel_target (0 = a full tank).
     vigil_idl::AgentState s;
     s.agent(id), s.at(mine->start_node()), s.destination(-1), s.needs_command(true);
     s.x(node[mine->start_node()].first), s.y(node[mine->start_node()].second);
     s.fuel(mine->fuel_capacity() > 0 ? mine->initial_fuel() : 0.0);
     const double dt = cfg.step();
+    double fuel_target = 0;                    // of the leg being flown
+    std::deque<std::pair<int, double>> route;  // legs after it: node, fuel target
+    auto refuel = [&](double target) {
+      if (mine->fuel_capacity() <= 0) return;
+      const double level =
+          target > 0 ? std::min(target, mine->fuel_capacity()) : mine->fuel_capacity();
+      const double amount = std::max(0.0, level - s.fuel());
+      s.fuel(s.fuel() + amount), s.fuel_bought(s.fuel_bought() + amount);
+    };
     auto burn = [&](double t) {
       if (mine->fuel_capacity() <= 0) return;
       s.fuel(s.fuel() - t * mine->consumption_rate());
@@ -443,7 +457,7 @@ int main(int argc, char** argv) {
         if (k > 0) {                            // move from (k-1)dt to k dt
           const double t0 = clock.time() - dt;  // as vigil's agent: the Clock's time less a step
           if (s.destination() < 0 || s.out_of_fuel()) {
-            if (s.at() != 0 && !s.out_of_fuel()) burn(dt);
+            if (s.at() != 0 && s.at() < kDepotNodes && !s.out_of_fuel()) burn(dt);
           } else {
             const auto [tx, ty] = node[s.destination()];
             const double dx = tx - s.x(), dy = ty - s.y();
@@ -458,8 +472,8 @@ int main(int argc, char** argv) {
               s.x(s.x() + (tx - s.x()) * f), s.y(s.y() + (ty - s.y()) * f);
             } else {
               s.x(tx), s.y(ty), s.at(s.destination()), s.destination(-1), s.arrival_time(t0 + fly);
-              if (s.at() == 0) {
-                if (mine->fuel_capacity() > 0) s.fuel(mine->fuel_capacity());
+              if (s.at() == 0 || s.at() > kDepotNodes) {
+                refuel(s.at() == 0 ? 0.0 : fuel_target);
                 s.refuels(s.refuels() + 1);
               } else {
                 burn(dt - fly);
@@ -470,12 +484,20 @@ int main(int argc, char** argv) {
         }
         for (const auto& c : cmds)
           if (c.agent() == id) {
-            s.destination(c.destination());
+            s.destination(c.destination()), fuel_target = c.fuel_target();
+            route.clear();
+            for (const auto& w : c.then()) route.emplace_back(w.node(), w.fuel_target());
             const auto now = std::chrono::duration_cast<std::chrono::nanoseconds>(
                                  std::chrono::system_clock::now().time_since_epoch())
                                  .count();
             s.command_latency_ns(now - c.sent_wall_ns());
           }
+        // On a node of a route: depart for the next leg in this step (the state shows the visit).
+        while (s.destination() < 0 && s.at() >= 0 && !route.empty()) {
+          s.destination(route.front().first), fuel_target = route.front().second;
+          route.pop_front();
+          if (s.destination() == s.at()) s.destination(-1);
+        }
         if (s.destination() == s.at()) s.destination(-1);
         s.needs_command(s.at() >= 0 && s.destination() < 0);
         if (reached) {

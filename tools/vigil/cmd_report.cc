@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <iostream>
 #include <map>
+#include <sstream>
 
 #include "services/io/record_codec.h"
 #include "tools/common/cli.h"
@@ -87,9 +88,16 @@ int Report(const std::vector<std::string>& args) {
     panel.equal_axes = true;
     panel.series = tracks;
     plot::Series nodes{"stationary agents", plot::Style::kPoints}, labels{"", plot::Style::kLabels};
+    // Labels sit beside their point, at 2 % of the map's extent.
+    double lo_x = 0, hi_x = 0, lo_y = 0, hi_y = 0;
+    for (const auto& s : spec.stationary) {
+      lo_x = std::min(lo_x, s.position.x()), hi_x = std::max(hi_x, s.position.x());
+      lo_y = std::min(lo_y, s.position.y()), hi_y = std::max(hi_y, s.position.y());
+    }
+    const double offset = 0.02 * std::max({hi_x - lo_x, hi_y - lo_y, 1e-9});
     for (const auto& s : spec.stationary) {
       nodes.x.push_back(s.position.x()), nodes.y.push_back(s.position.y());
-      labels.x.push_back(s.position.x() + 2), labels.y.push_back(s.position.y() + 2);
+      labels.x.push_back(s.position.x() + offset), labels.y.push_back(s.position.y() + offset);
       labels.labels.push_back(std::to_string(s.id));
     }
     nodes.color = "black", nodes.point_size = 1.5;
@@ -100,12 +108,43 @@ int Report(const std::vector<std::string>& args) {
       base.point_type = 5, base.point_size = 2, base.color = "red";
       panel.series.push_back(base);
     }
+    if (!spec.depots.empty()) {  // priced depots (§3.2): squares, labelled with their price
+      plot::Series depots{"depots (price)", plot::Style::kPoints}, prices{"", plot::Style::kLabels};
+      for (const auto& d : spec.depots) {
+        depots.x.push_back(d.position.x()), depots.y.push_back(d.position.y());
+        prices.x.push_back(d.position.x()), prices.y.push_back(d.position.y());
+        std::ostringstream label;
+        label << "  " << (d.name.empty() ? "D" + std::to_string(d.id) : d.name) << " (" << d.price
+              << ")";
+        prices.labels.push_back(label.str());
+      }
+      depots.point_type = 5, depots.point_size = 2, depots.color = "dark-orange";
+      panel.series.push_back(depots);
+      panel.series.push_back(prices);
+    }
     f.Save(out_dir + "/tracks.png");
   }
   {
     plot::Figure f("fuel on board");
     plot::Panel& panel = f.AddPanel({"", "time", "fuel", {}});
     panel.series = fuel;
+    if (!metrics.purchases.empty()) {
+      // Purchases at the priced depots: where the level jumps, and what they cost over time.
+      plot::Series bought{"purchases", plot::Style::kPoints}, paid{"fuel cost paid"};
+      double total = 0.0;
+      paid.x.push_back(0.0), paid.y.push_back(0.0);
+      for (const auto& buy : metrics.purchases) {
+        bought.x.push_back(buy.time), bought.y.push_back(buy.amount);
+        paid.x.push_back(buy.time), paid.y.push_back(total);
+        total += buy.cost;
+        paid.x.push_back(buy.time), paid.y.push_back(total);
+      }
+      paid.x.push_back(metrics.mission_time), paid.y.push_back(total);
+      bought.title = "fuel bought (per purchase)";
+      bought.color = "dark-orange";
+      plot::Panel& cost = f.AddPanel({"", "time", "fuel bought / cost paid", {}});
+      cost.series = {bought, paid};
+    }
     f.Save(out_dir + "/fuel.png");
   }
   j["success"] = true;
