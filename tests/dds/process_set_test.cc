@@ -142,6 +142,20 @@ TEST(ToursOverDds, TheScheduleFlownBySeparateProcessesIsTheInProcessRun) {
   EXPECT_TRUE(EqualsInProcessRun(dir.File("run.vrec"), scenario, {"--mission-time", "45"}));
 }
 
+// tours-team decentralized: each agent runs the online plan's coordinator on what its teammate
+// announced and buys at the depots; no planner process.
+TEST(ToursOverDds, TheDecentralizedTeamBuysFuelAsOneProcessWould) {
+  const std::string scenario = "sim/scenarios/tours-team.json";
+  test::ScratchDir dir("dds-tours-team");
+  const auto r = Launch(dir, 178, "decentralized", "60", scenario);
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err << SetLogs(dir);
+  const auto rec = io::ReadRecording(dir.File("run.vrec"));
+  const auto spec = runsum::SpecOfRecording(rec, dir.File("run.vrec"));
+  EXPECT_GE(runsum::MetricsOfRecording(rec, spec).purchases.size(), 2u);
+  EXPECT_TRUE(EqualsInProcessRun(dir.File("run.vrec"), scenario,
+                                 {"--variant", "decentralized", "--mission-time", "60"}));
+}
+
 TEST(ProcessSetStop, SigintStopsEveryProcessAndClosesTheRecording) {
   test::ScratchDir dir("dds-sigint");
   const auto shm_before = ShmEntries();

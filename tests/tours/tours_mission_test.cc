@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <set>
 
 #include "core/fuel/tour_search.h"
 #include "services/convert/fuel_convert.h"
@@ -126,6 +127,27 @@ TEST(ToursOnline, TheHeuristicRefuelsAtTheDepotsAndNeverRunsDry) {
   for (const auto& p : m.purchases) EXPECT_NE(spec.DepotAt(p.node), nullptr);
   EXPECT_GT(m.fuel_cost, 0.0);
 }
+
+class ToursTeam : public ::testing::TestWithParam<sim::Variant> {};
+
+// tours-team: two agents, no base, two priced depots, the online plan in either variant.
+TEST_P(ToursTeam, TwoAgentsKeepEveryDeadlineBuyingFuelAtTheDepots) {
+  auto spec = convert::LoadMissionSpec(test::SourcePath("sim/scenarios/tours-team.json"));
+  spec.runtime.variant = GetParam();
+  const auto m = Fly(spec);
+  EXPECT_EQ(m.missed_deadlines, 0u);
+  EXPECT_EQ(m.out_of_fuel, 0u);
+  std::set<std::uint32_t> buyers;
+  for (const auto& p : m.purchases) {
+    EXPECT_NE(spec.DepotAt(p.node), nullptr);
+    buyers.insert(p.agent);
+  }
+  EXPECT_EQ(buyers.size(), 2u) << "a 40-unit tank over 200 time units: both agents refuel";
+}
+
+INSTANTIATE_TEST_SUITE_P(Variants, ToursTeam,
+                         ::testing::Values(sim::Variant::kCentral, sim::Variant::kDecentralized),
+                         [](const auto& p) { return std::string(sim::VariantName(p.param)); });
 
 TEST(ToursValidate, BadPlansAreNamedByField) {
   const std::string path = test::SourcePath("sim/scenarios/fuel-two-prices.json");
