@@ -160,7 +160,8 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(ExternalCase{"pursuit-A2.json", "central", "165"},
                       ExternalCase{"visitation-team.json", "decentralized", "166"},
                       ExternalCase{"pursuit-B2.json", "decentralized", "167"},
-                      ExternalCase{"fuel-two-prices.json", "central", "176", "1", "25"}),
+                      ExternalCase{"fuel-two-prices.json", "central", "176", "1", "25"},
+                      ExternalCase{"tours-team.json", "decentralized", "179", "2", "40"}),
     [](const auto& p) {
       std::string n = std::string(p.param.scenario) + "_" + p.param.variant;
       for (auto& ch : n)
