@@ -103,16 +103,21 @@ Validation IntruderModel::Validate(const RoadNetwork& roads) const {
   if (!(sum > 0.0))
     return FieldError{"pursuit.initial", "a positive probability on some stationary agent",
                       "all zero"};
-  if (initial_.back() > 0.0)
+  if (initial_[static_cast<std::size_t>(roads.base())] > 0.0)
     return FieldError{"pursuit.initial", "no entry at the base (node 0)", ""};
-  for (int i = 0; i < roads.stationary_count(); ++i) {
+  for (int i = 0; i < roads.node_count(); ++i) {
+    if (roads.IsBase(i)) continue;
     const auto& row = TransitionRow(i);
     double s = 0.0;
     for (double p : row) s += p;
     if (!(s > 0.0)) {
       return FieldError{"pursuit.transitions",
-                        "a positive probability on some road leaving every stationary agent",
-                        "none from stationary[" + std::to_string(i) + "]"};
+                        "a positive probability on some road leaving every stationary agent and "
+                        "junction",
+                        std::string("none from ") +
+                            (roads.IsJunction(i) ? "junction " : "stationary[") +
+                            std::to_string(roads.IsJunction(i) ? i - roads.base() - 1 : i) +
+                            (roads.IsJunction(i) ? "" : "]")};
     }
   }
   return std::nullopt;

@@ -14,8 +14,8 @@ double PursuitProblem::LongestLeg() const {
   double longest = loiter_dwell;
   double slowest = std::numeric_limits<double>::infinity();
   for (const auto& a : agents) slowest = std::min(slowest, a.speed);
-  for (int i = 0; i < roads.node_count(); ++i) {
-    for (int j = 0; j < roads.node_count(); ++j)
+  for (int i = 0; i <= roads.base(); ++i) {  // agents never fly to a junction
+    for (int j = 0; j <= roads.base(); ++j)
       longest = std::max(longest, roads.Flight(i, j) / slowest);
   }
   return longest;

@@ -6,8 +6,10 @@
 
 namespace vigil::pursuit {
 
-RoadNetwork::RoadNetwork(std::vector<Point2> positions)
-    : positions_(std::move(positions)), arcs_(positions_.size()) {
+RoadNetwork::RoadNetwork(std::vector<Point2> positions, int junctions)
+    : positions_(std::move(positions)),
+      base_(static_cast<int>(positions_.size()) - 1 - junctions),
+      arcs_(positions_.size()) {
   flight_ = DistanceMatrix(positions_);
   Finalize();
 }
@@ -81,14 +83,17 @@ Validation RoadNetwork::Validate() const {
       }
     }
   }
-  for (int i = 0; i < stationary_count(); ++i) {
+  for (int i = 0; i < node_count(); ++i) {
+    if (IsBase(i)) continue;
+    const std::string who = IsJunction(i) ? "junction " + std::to_string(i - base_ - 1)
+                                          : "stationary[" + std::to_string(i) + "]";
     if (Arcs(i).empty()) {
-      return FieldError{"roads", "at least one road leaving every stationary agent",
-                        "none from stationary[" + std::to_string(i) + "]"};
+      return FieldError{"roads", "at least one road leaving every stationary agent and junction",
+                        "none from " + who};
     }
     if (!(road_dist_(i, base()) < std::numeric_limits<double>::infinity())) {
-      return FieldError{"roads", "a road path from every stationary agent to the base",
-                        "none from stationary[" + std::to_string(i) + "]"};
+      return FieldError{"roads", "a road path from every stationary agent and junction to the base",
+                        "none from " + who};
     }
   }
   return std::nullopt;

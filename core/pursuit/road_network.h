@@ -1,8 +1,10 @@
 #pragma once
 /// \file
 /// The road network G(N, E) of seed §3.3.1: nodes are the n stationary agents (indices 0..n-1,
-/// the seed's 1..n) and the base (index n, the seed's n+1). The intruder moves along roads; mobile
-/// agents fly straight lines between any two nodes (Euclidean distances).
+/// the seed's 1..n), the base (index n, the seed's n+1) and then any junctions (indices n+1..):
+/// road nodes where no sensor stands (a placement of Chapter 4 leaves graph nodes uncovered). The
+/// intruder moves along roads through every node; mobile agents fly straight lines between the
+/// stationary agents and the base (Euclidean distances) and never visit a junction.
 
 #include <vector>
 
@@ -20,8 +22,8 @@ struct RoadArc {
 class RoadNetwork {
  public:
   RoadNetwork() = default;
-  /// `positions` holds the n stationary agents then the base (n + 1 points).
-  explicit RoadNetwork(std::vector<Point2> positions);
+  /// `positions` holds the n stationary agents, the base, then `junctions` junctions.
+  explicit RoadNetwork(std::vector<Point2> positions, int junctions = 0);
 
   /// Adds a road between `a` and `b` (both directions unless `one_way`); `length` <= 0 means the
   /// Euclidean distance between the endpoints.
@@ -29,9 +31,12 @@ class RoadNetwork {
 
   int node_count() const { return static_cast<int>(positions_.size()); }
   /// Number of stationary agents n (the base is node n).
-  int stationary_count() const { return node_count() - 1; }
-  int base() const { return node_count() - 1; }
+  int stationary_count() const { return base_; }
+  int base() const { return base_; }
   bool IsBase(int node) const { return node == base(); }
+  /// Junctions: the nodes after the base.
+  int junction_count() const { return node_count() - base_ - 1; }
+  bool IsJunction(int node) const { return node > base_; }
   const std::vector<Point2>& positions() const { return positions_; }
   const std::vector<RoadArc>& Arcs(int node) const { return arcs_[static_cast<std::size_t>(node)]; }
   /// Road length of arc a->b, or a negative number when there is no such road.
@@ -46,12 +51,13 @@ class RoadNetwork {
   /// Recomputes shortest road distances; call after the last AddRoad (done by Validate too).
   void Finalize();
 
-  /// Every node has an outgoing road and every node reaches the base by road. Field paths use
-  /// the scenario names (`roads`).
+  /// Every stationary agent and junction has an outgoing road and reaches the base by road.
+  /// Field paths use the scenario names (`roads`).
   Validation Validate() const;
 
  private:
   std::vector<Point2> positions_;
+  int base_ = -1;
   std::vector<std::vector<RoadArc>> arcs_;
   Eigen::MatrixXd flight_;
   Eigen::MatrixXd road_dist_;

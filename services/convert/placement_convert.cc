@@ -188,12 +188,19 @@ pb::Scenario ToScenario(const PlacementInput& in, const std::vector<int>& assign
     const std::uint32_t a = in.node_ids[static_cast<std::size_t>(e.from)];
     const std::uint32_t b = in.node_ids[static_cast<std::size_t>(e.to)];
     const auto h = holders.find(l);
+    // The chain (4.1) as the pursuit intruder's model: p_ij on the edge's road (on its first
+    // half when a sensor splits it; the second half is taken for sure).
+    auto transition = [&](std::uint32_t from, std::uint32_t to, double p) {
+      auto* t = s.mutable_pursuit()->add_transitions();
+      t->set_from(from), t->set_to(to), t->set_probability(p);
+    };
     if (h == holders.end()) {
       auto* road = s.add_roads();
       road->set_from(a);
       road->set_to(b);
       road->set_length(e.length);
       road->set_one_way(true);
+      transition(a, b, e.probability);
       continue;
     }
     auto* st = s.add_stationary();
@@ -212,6 +219,15 @@ pb::Scenario ToScenario(const PlacementInput& in, const std::vector<int>& assign
       road->set_length(e.length / 2.0);
       road->set_one_way(true);
     }
+    transition(a, next_id, e.probability);
+    transition(next_id, b, 1.0);
+  }
+  // Where the intruder enters: the chain's stationary distribution over the graph's nodes.
+  const Eigen::VectorXd pi = placement::StationaryDistribution(mg.TransitionMatrix());
+  for (int i = 0; i < n; ++i) {
+    auto* entry = s.mutable_pursuit()->add_initial();
+    entry->set_node(in.node_ids[static_cast<std::size_t>(i)]);
+    entry->set_probability(pi(i));
   }
   return s;
 }
@@ -222,6 +238,30 @@ pb::Scenario MergeIntoTemplate(const pb::Scenario& placed, const pb::Scenario& t
   out.set_description(placed.description() + " (mission from a template: " + tmpl.name() + ")");
   *out.mutable_stationary() = placed.stationary();
   *out.mutable_roads() = placed.roads();
+  if (!tmpl.has_pursuit()) return out;
+  // Pursuit (§3.3): the placement's chain is the intruder's model (its entries and transitions
+  // replace the template's, which name the template's nodes), and the base joins the network by
+  // a two-way road to its nearest node. The chain never leads there, so intruders roam the
+  // network until they are captured or the mission ends.
+  *out.mutable_pursuit()->mutable_initial() = placed.pursuit().initial();
+  *out.mutable_pursuit()->mutable_transitions() = placed.pursuit().transitions();
+  for (const auto& d : tmpl.depots()) {
+    if (!d.is_base()) continue;
+    const Point2 base(d.position().x(), d.position().y());
+    const pb::StationaryAgent* nearest = nullptr;
+    double best = 0.0;
+    for (const auto& st : placed.stationary()) {
+      const double dist = (Point2(st.position().x(), st.position().y()) - base).norm();
+      if (nearest == nullptr || dist < best) nearest = &st, best = dist;
+    }
+    if (nearest == nullptr) break;
+    auto* road = out.add_roads();
+    road->set_from(nearest->id());
+    road->set_to(0);
+    auto* none = out.mutable_pursuit()->add_transitions();
+    none->set_from(nearest->id()), none->set_to(0), none->set_probability(0.0);
+    break;
+  }
   return out;
 }
 

@@ -41,13 +41,17 @@ std::string LocationLabel(const PlacementInput& in, const placement::Location& l
 /// agents gets their revisit deadline r = b_i (4.56-4.57), a node without agents is a `junction`
 /// (deadline 0). Agents on an edge become one more entry at the edge's midpoint, with deadline
 /// b_ij (4.62), that splits the edge's road in two. Roads are the graph's edges (one-way).
-/// Colocated agents are one entry (they are one combined sensor, §4.1.2).
+/// Colocated agents are one entry (they are one combined sensor, §4.1.2). The chain (4.1) goes in
+/// the `pursuit` section as the intruder's model: `initial` = the stationary distribution over the
+/// graph's nodes, `transitions` = p_ij on each edge's road (a split edge: p_ij to its midpoint,
+/// 1 from there); the other pursuit fields are left to a template.
 pb::Scenario ToScenario(const PlacementInput& in, const std::vector<int>& assignment,
                         const std::vector<double>& recurrence_times);
 
 /// `placed` (from ToScenario) inside `tmpl`: the template's seed, mobile agents, depots and
 /// capability sections (runtime, visitation, fuel, pursuit) with the placement's stationary agents
-/// and roads, so that the result is a whole mission (`vigil place --template`).
+/// and roads, so that the result is a whole mission (`vigil place --template`). A pursuit template
+/// gets the placement's chain as its intruder model and a road from its base to the nearest node.
 pb::Scenario MergeIntoTemplate(const pb::Scenario& placed, const pb::Scenario& tmpl);
 
 }  // namespace vigil::convert

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <map>
 
+#include "services/convert/sensor_entries.h"
 #include "services/io/input_error.h"
 #include "services/io/json_message.h"
 
@@ -34,21 +35,29 @@ PursuitScenario PursuitFromScenario(const pb::Scenario& sc, const std::string& f
   const pb::PursuitOptions& po = sc.pursuit();
   if (!sc.has_pursuit()) Fail(file, "pursuit", "a pursuit section (Section 3.3 options)", "none");
 
-  // Nodes: stationary agents in file order, then the base.
+  // Nodes: stationary agents in file order, then the base, then the junctions (entries with
+  // `junction: true`, road nodes without a sensor) in file order.
   std::map<std::uint32_t, int> index;
   std::vector<Point2> positions;
   std::vector<double> deadlines;
+  std::vector<int> junctions;  // file indices
   for (int i = 0; i < sc.stationary_size(); ++i) {
     const auto& s = sc.stationary(i);
     const auto k = static_cast<std::size_t>(i);
     if (s.id() < 1)
       Fail(file, FieldPath("stationary", k, "id"), "an id >= 1", std::to_string(s.id()));
-    if (!index.emplace(s.id(), i).second)
+    if (index.count(s.id()))
       Fail(file, FieldPath("stationary", k, "id"), "a unique id", std::to_string(s.id()));
     if (!s.has_position())
       Fail(file, FieldPath("stationary", k, "position"), "a position {x, y}", "none");
     CheckFinite(file, FieldPath("stationary", k, "position.x"), s.position().x());
     CheckFinite(file, FieldPath("stationary", k, "position.y"), s.position().y());
+    if (s.junction()) {
+      junctions.push_back(i);
+      index.emplace(s.id(), -1);  // numbered after the base, below
+      continue;
+    }
+    index.emplace(s.id(), static_cast<int>(positions.size()));
     positions.emplace_back(s.position().x(), s.position().y());
     deadlines.push_back(s.deadline());
     out.stationary_ids.push_back(s.id());
@@ -71,9 +80,15 @@ PursuitScenario PursuitFromScenario(const pb::Scenario& sc, const std::string& f
               base.position().x());
   CheckFinite(file, FieldPath("depots", static_cast<std::size_t>(base_depot), "position.y"),
               base.position().y());
+  const int n = static_cast<int>(positions.size());
   positions.emplace_back(base.position().x(), base.position().y());
   out.stationary_ids.push_back(0);
-  const int n = sc.stationary_size();
+  for (const int i : junctions) {
+    const auto& s = sc.stationary(i);
+    index[s.id()] = static_cast<int>(positions.size());
+    positions.emplace_back(s.position().x(), s.position().y());
+    out.stationary_ids.push_back(s.id());
+  }
   auto node_of = [&](std::uint32_t id, const std::string& field) {
     if (id == 0) return n;
     auto it = index.find(id);
@@ -83,7 +98,7 @@ PursuitScenario PursuitFromScenario(const pb::Scenario& sc, const std::string& f
   };
 
   pursuit::PursuitProblem& p = out.problem;
-  p.roads = pursuit::RoadNetwork(positions);
+  p.roads = pursuit::RoadNetwork(positions, static_cast<int>(junctions.size()));
   for (int r = 0; r < sc.roads_size(); ++r) {
     const auto& road = sc.roads(r);
     const auto k = static_cast<std::size_t>(r);
@@ -136,7 +151,7 @@ PursuitScenario PursuitFromScenario(const pb::Scenario& sc, const std::string& f
   const pursuit::SpeedDistribution speed(po.intruder_speed_mean(), po.intruder_speed_sd(), band);
   p.intruder = pursuit::IntruderModel::Uniform(p.roads, speed);
   if (po.initial_size() > 0) {
-    std::vector<double> initial(static_cast<std::size_t>(n + 1), 0.0);
+    std::vector<double> initial(static_cast<std::size_t>(p.roads.node_count()), 0.0);
     for (int e = 0; e < po.initial_size(); ++e) {
       const auto& entry = po.initial(e);
       const std::string field = FieldPath("pursuit.initial", static_cast<std::size_t>(e), "");
@@ -200,7 +215,7 @@ PursuitScenario PursuitFromScenario(const pb::Scenario& sc, const std::string& f
     Fail(file, "pursuit.planner_time_limit", "a number >= 0 (seconds; 0 = none)",
          PrintNumber(out.planner_time_limit));
   }
-  if (auto e = p.Validate()) throw io::InputError(file, *e);
+  if (auto e = p.Validate()) throw io::InputError(file, ToFileIndex(*e, SensorEntries(sc)));
   return out;
 }
 

@@ -156,6 +156,26 @@ TEST(ToursOverDds, TheDecentralizedTeamBuysFuelAsOneProcessWould) {
                                  {"--variant", "decentralized", "--mission-time", "60"}));
 }
 
+// Placement feeds pursuit: `vigil place --template pursuit-A2.json` writes a mission whose road
+// network has junctions (graph nodes without a sensor); its process set (no sensor process for a
+// junction) records what one process does.
+TEST(PursuitOverDds, APlacedMissionWithJunctionsFliesAsOneProcessWould) {
+  test::ScratchDir dir("dds-placed-pursuit");
+  const auto placed =
+      test::RunVigil({"place", test::SourcePath("sim/scenarios/placement-fig4-3.json"),
+                      "--objective", "penalty", "--write-scenario", dir.File("s.json"),
+                      "--template", test::SourcePath("sim/scenarios/pursuit-A2.json")});
+  ASSERT_EQ(placed.exit_code, 0) << placed.err;
+  test::ScratchDir run("dds-placed-pursuit-run");
+  const auto r = Launch(run, 180, "central", "20", dir.File("s.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err << SetLogs(run);
+  const auto manifest = nlohmann::json::parse(test::ReadTextFile(run.File("manifest.json")));
+  for (const auto& p : manifest["processes"])
+    EXPECT_EQ(std::string(p["name"]).find("sensor/1"), std::string::npos) << "node 1 is a junction";
+  EXPECT_TRUE(
+      EqualsInProcessRun(run.File("run.vrec"), dir.File("s.json"), {"--mission-time", "20"}));
+}
+
 TEST(ProcessSetStop, SigintStopsEveryProcessAndClosesTheRecording) {
   test::ScratchDir dir("dds-sigint");
   const auto shm_before = ShmEntries();

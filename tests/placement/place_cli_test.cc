@@ -6,7 +6,9 @@
 #include <set>
 
 #include "scenario.pb.h"
+#include "services/convert/pursuit_convert.h"
 #include "services/io/json_message.h"
+#include "services/io/recording.h"
 #include "tests/support/test_support.h"
 
 namespace vigil {
@@ -67,15 +69,67 @@ TEST(PlaceCli, WritesAMissionFromATemplateThatTheRuntimeFlies) {
   const auto j = nlohmann::json::parse(test::ReadTextFile(dir.File("run.json")));
   EXPECT_EQ(j["stationary"].size(), 3u);
   EXPECT_EQ(j["missed_deadlines"], 0);
-  // A template the placement does not fit (pursuit transitions over the template's roads) is
-  // refused naming both files, and nothing is written.
+  // A template whose mission the runtime refuses (here a step of 0) is refused naming both
+  // files, and nothing is written.
+  pb::Scenario broken = tmpl;
+  broken.mutable_runtime()->set_step(0);
+  test::WriteTextFile(dir.File("broken.json"), io::ToJson(broken));
   const auto bad = RunVigil({"place", test::SourcePath("sim/scenarios/placement-fig4-3.json"),
                              "--objective", "penalty", "--write-scenario", dir.File("p.json"),
-                             "--template", test::SourcePath("sim/scenarios/pursuit-A2.json")});
+                             "--template", dir.File("broken.json")});
   EXPECT_EQ(bad.exit_code, 2);
-  EXPECT_NE(bad.err.find("pursuit-A2.json"), std::string::npos) << bad.err;
-  EXPECT_NE(bad.err.find("pursuit.transitions"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("broken.json"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("runtime.step"), std::string::npos) << bad.err;
   EXPECT_FALSE(std::ifstream(dir.File("p.json")).good());
+}
+
+// Placement feeds pursuit: the placement's graph becomes the road network (uncovered nodes are
+// junctions: the intruder drives through them, nobody senses or visits them) and its chain the
+// intruder's model; `vigil sweep` and the runtime both fly the result.
+TEST(PlaceCli, WritesAPursuitMissionWhoseIntruderDrivesThroughJunctions) {
+  test::ScratchDir dir("place-pursuit");
+  const auto r = RunVigil({"place", test::SourcePath("sim/scenarios/placement-fig4-3.json"),
+                           "--objective", "penalty", "--write-scenario", dir.File("s.json"),
+                           "--template", test::SourcePath("sim/scenarios/pursuit-A2.json")});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto ps = convert::LoadPursuitScenario(dir.File("s.json"));
+  EXPECT_EQ(ps.problem.roads.stationary_count(), 3);  // the sensors at node 5 and two midpoints
+  EXPECT_EQ(ps.problem.roads.junction_count(), 4);    // nodes 1-4 hold no sensor
+  pb::Scenario s;
+  io::LoadJsonMessage(dir.File("s.json"), &s);
+  std::set<std::uint32_t> junctions;
+  for (const auto& st : s.stationary())
+    if (st.junction()) junctions.insert(st.id());
+  // The chain's rows: from node 1 the intruder takes 1->2 with p = 0.17, as P (4.68) says.
+  const auto& roads = ps.problem.roads;
+  EXPECT_NEAR(ps.problem.intruder.Transition(roads, roads.base() + 1, roads.base() + 2), 0.17,
+              1e-12);
+
+  const auto sweep = RunVigil({"sweep", dir.File("s.json"), "--depths", "0.3", "--costs", "900:1",
+                               "--runs", "4", "--out", dir.File("sweep")});
+  EXPECT_EQ(sweep.exit_code, 0) << sweep.err;
+  const auto run = RunVigil({"run", dir.File("s.json"), "--in-process", "--quiet", "--mission-time",
+                             "100", "--out", dir.File("run"), "--json", dir.File("run.json")});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_GT(ReadJson(dir.File("run.json"))["intruders"], 0);
+  std::size_t junction_passes = 0;
+  for (const auto& rec : io::ReadRecording(dir.File("run/run.vrec")).records) {
+    if (rec.has_mission_event()) {
+      const auto& ev = rec.mission_event();
+      const bool at_junction = junctions.count(static_cast<std::uint32_t>(ev.node())) > 0;
+      if (ev.text() == "intruder pass" && at_junction) ++junction_passes;
+      if (ev.text() == "intruder captured") {
+        EXPECT_FALSE(at_junction) << "nobody is at a junction";
+      }
+    }
+    if (rec.has_sensor_report()) {
+      EXPECT_FALSE(junctions.count(rec.sensor_report().stationary()));
+    }
+    if (rec.has_agent_command()) {
+      EXPECT_FALSE(junctions.count(static_cast<std::uint32_t>(rec.agent_command().destination())));
+    }
+  }
+  EXPECT_GT(junction_passes, 0u) << "intruders drive through the junctions";
 }
 
 TEST(PlaceCli, WritesAScenarioWithDeadlines) {
