@@ -1,6 +1,7 @@
 #include "sim/mission.h"
 
 #include "sim/pursuit/pursuit_runtime_mission.h"
+#include "sim/sensing/sensing_mission.h"
 #include "sim/tours/tours_mission.h"
 #include "sim/visitation/visitation_mission.h"
 
@@ -19,6 +20,7 @@ const std::vector<std::unique_ptr<Mission>>& Missions() {
     v->push_back(std::make_unique<VisitationMission>());
     v->push_back(std::make_unique<PursuitRuntimeMission>());
     v->push_back(std::make_unique<ToursMission>());
+    v->push_back(std::make_unique<SensingMission>());
     return v;
   }();
   return *missions;

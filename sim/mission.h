@@ -56,7 +56,8 @@ class Mission {
   virtual Validation Validate(const MissionSpec& spec) const;
 };
 
-/// The mission named `name`, or nullptr. Known: "visitation-team", "pursuit", "tours".
+/// The mission named `name`, or nullptr. Known: "visitation-team", "pursuit", "tours",
+/// "sensing".
 const Mission* FindMission(const std::string& name);
 /// Names of the known missions, for error messages.
 std::vector<std::string> MissionNames();

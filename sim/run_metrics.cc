@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "sim/sensing/sensing_mission.h"
+
 namespace vigil::sim {
 
 double RunMetrics::CaptureIndex() const {
@@ -28,7 +30,10 @@ bool RunMetrics::AllVisited() const {
 }
 
 MetricsAccumulator::MetricsAccumulator(const MissionSpec& spec)
-    : spec_(spec), idle_sum_(spec.stationary.size(), 0.0), idle_n_(spec.stationary.size(), 0) {
+    : spec_(spec),
+      sensing_(spec.ConfigAs<SensingConfig>()),
+      idle_sum_(spec.stationary.size(), 0.0),
+      idle_n_(spec.stationary.size(), 0) {
   for (const auto& s : spec.stationary) {
     StationaryMetrics sm;
     sm.id = s.id;
@@ -46,6 +51,10 @@ void MetricsAccumulator::Add(const Envelope& e) {
     m_.steps = std::max<std::uint64_t>(m_.steps, c->step + 1);
   } else if (const auto* w = std::get_if<WorldState>(&e.payload)) {
     m_.mission_time = std::max(m_.mission_time, w->time);
+    if (sensing_ != nullptr)
+      for (std::size_t i = 0; i + kEpochFields <= w->truth.size(); i += kEpochFields)
+        epoch_node_[static_cast<std::uint64_t>(w->truth[i])] =
+            static_cast<std::uint32_t>(w->truth[i + 1]);
     for (std::size_t i = 0; i < w->slack.size() && i < m_.stationary.size(); ++i) {
       const double idle = spec_.stationary[i].deadline - w->slack[i];
       idle_sum_[i] += idle;
@@ -72,6 +81,18 @@ void MetricsAccumulator::Add(const Envelope& e) {
       if (ev->text == kIntruderCaptured) ++m_.captured;
       if (ev->text == kIntruderLost) ++m_.lost;
     }
+  } else if (const auto* r = std::get_if<SensorReport>(&e.payload); r && sensing_ != nullptr) {
+    const SensingSite* site = SiteOf(*sensing_, r->stationary);
+    if (site == nullptr) return;
+    const SiteClassifier k = ClassifierOf(*sensing_, *site);
+    const std::size_t width = kReadingHead + site->variances.size();
+    for (std::size_t i = 0; i + width <= r->detections.size(); i += width) {
+      const std::span<const double> z(r->detections.data() + i + kReadingHead,
+                                      site->variances.size());
+      collected_[r->stationary].push_back({static_cast<std::uint64_t>(r->detections[i]),
+                                           r->detections[i + 1], r->query_time,
+                                           Fuse(*sensing_, *site, z) >= k.threshold});
+    }
   } else if (const auto* cmd = std::get_if<AgentCommand>(&e.payload)) {
     bool ok = spec_.IsNode(cmd->destination);
     for (const auto& leg : cmd->then) ok = ok && spec_.IsNode(leg.node);
@@ -96,6 +117,37 @@ RunMetrics MetricsAccumulator::Result() const {
   for (const auto& [id, a] : agents_) {
     r.agents.push_back(a);
     if (a.out_of_fuel) ++r.out_of_fuel;
+  }
+  if (sensing_ != nullptr) {
+    for (const auto& site : sensing_->sites) {
+      SensingMetrics s;
+      s.id = site.stationary;
+      const SiteClassifier k = ClassifierOf(*sensing_, site);
+      s.model_false_alarm = k.false_alarm, s.model_miss = k.miss;
+      const auto it = collected_.find(site.stationary);
+      std::uint64_t collected = 0;
+      if (it != collected_.end()) {
+        for (const auto& c : it->second) {
+          const auto at = epoch_node_.find(c.epoch);
+          if (at == epoch_node_.end()) continue;  // a salvaged recording without that step
+          ++collected;
+          if (at->second == site.stationary) {
+            ++s.present;
+            if (c.said_present) {
+              ++s.detections;
+              s.age_sum += c.query_time - c.time;
+            } else {
+              ++s.missed;
+            }
+          } else {
+            ++s.absent;
+            s.false_alarms += c.said_present;
+          }
+        }
+      }
+      s.uncollected = epoch_node_.size() > collected ? epoch_node_.size() - collected : 0;
+      r.sensing.push_back(s);
+    }
   }
   return r;
 }

@@ -11,6 +11,7 @@
 
 #include "sim/envelope.h"
 #include "sim/mission_spec.h"
+#include "sim/sensing/sensing_config.h"
 
 namespace vigil::sim {
 
@@ -39,6 +40,19 @@ struct Purchase {
   double amount = 0.0, cost = 0.0;
 };
 
+/// The sensing mission's score of one site (docs/sensing.md): every epoch whose readings an agent
+/// collected, classified as the planner does (fused, against the site's threshold) and compared
+/// with the world's truth.
+struct SensingMetrics {
+  std::uint32_t id = 0;
+  std::uint64_t absent = 0, false_alarms = 0;  ///< epochs the object was elsewhere; said present
+  std::uint64_t present = 0, missed = 0;       ///< epochs the object was there; said absent
+  std::uint64_t detections = 0;                ///< present and said present
+  double age_sum = 0.0;  ///< Σ over detections: collection (query) time - epoch time
+  double model_false_alarm = 0.0, model_miss = 0.0;  ///< the classifier's P (4.36), the study's
+  std::uint64_t uncollected = 0;  ///< epochs measured but not collected by the end
+};
+
 struct RunMetrics {
   std::uint64_t steps = 0;
   double mission_time = 0.0;  ///< last simulated time seen
@@ -51,6 +65,8 @@ struct RunMetrics {
   std::uint32_t intruders = 0, captured = 0, lost = 0;
   /// Agents that ran dry (AgentState::out_of_fuel; the world records a kOutOfFuel event).
   std::uint32_t out_of_fuel = 0;
+  /// Sensing mission: one entry per site, in scenario order (empty in other missions).
+  std::vector<SensingMetrics> sensing;
   /// Every purchase at a priced depot, in time order, and what they cost together.
   std::vector<Purchase> purchases;
   double fuel_cost = 0.0;
@@ -77,10 +93,18 @@ class MetricsAccumulator {
 
  private:
   const MissionSpec& spec_;
+  const SensingConfig* sensing_;  ///< the sensing mission's, or nullptr
   RunMetrics m_;
   std::vector<double> idle_sum_;
   std::vector<std::uint64_t> idle_n_;
   std::map<std::uint32_t, AgentMetrics> agents_;
+  std::map<std::uint64_t, std::uint32_t> epoch_node_;  ///< sensing: where the object was
+  struct Collected {
+    std::uint64_t epoch;
+    double time, query_time;
+    bool said_present;
+  };
+  std::map<std::uint32_t, std::vector<Collected>> collected_;  ///< sensing: per site
 };
 
 }  // namespace vigil::sim

@@ -62,9 +62,69 @@ WalkMetrics Walk(const PlacementEvaluator& ev, const std::vector<int>& placement
     }
   }
   WalkMetrics w;
+  w.absent = absent, w.false_alarms = alarms, w.passages = passages, w.misses = misses;
+  w.detections = detections;
   w.false_alarm_rate = absent ? static_cast<double>(alarms) / static_cast<double>(absent) : 0.0;
   w.miss_rate = passages ? static_cast<double>(misses) / static_cast<double>(passages) : 0.0;
   w.mean_age = detections ? age / static_cast<double>(detections) : 0.0;
+  return w;
+}
+
+/// The roaming object of §4.6.2: starts at a node drawn from pi and moves along the edges by the
+/// chain at the graph's speed; step s is at node path[s] at node_time[s], then on edge location
+/// edge_loc[s] (its midpoint at edge_mid[s]).
+struct RoamingWalk {
+  std::vector<int> path, edge_loc;
+  std::vector<double> node_time, edge_mid;
+};
+
+RoamingWalk RoamingObject(const MarkovGraph& graph, const Eigen::VectorXd& pi, std::size_t steps,
+                          Rng& rng) {
+  const int n = graph.num_nodes;
+  std::vector<int> edge_index(static_cast<std::size_t>(n * n), -1);
+  for (std::size_t k = 0; k < graph.edges.size(); ++k)
+    edge_index[static_cast<std::size_t>(graph.edges[k].from * n + graph.edges[k].to)] =
+        static_cast<int>(k);
+  // The out-edges of each node in the order of graph.edges (the order the draw accumulates in).
+  std::vector<std::vector<std::size_t>> out_edges(static_cast<std::size_t>(n));
+  for (std::size_t k = 0; k < graph.edges.size(); ++k)
+    out_edges[static_cast<std::size_t>(graph.edges[k].from)].push_back(k);
+  RoamingWalk w;
+  auto& path = w.path;
+  auto& edge_loc = w.edge_loc;
+  auto& node_time = w.node_time;
+  auto& edge_mid = w.edge_mid;
+  path.resize(steps + 1), edge_loc.resize(steps);
+  node_time.resize(steps + 1), edge_mid.resize(steps);
+  double u = Uniform01(rng), acc = 0.0;
+  int cur = n - 1;
+  for (int i = 0; i < n; ++i) {
+    acc += pi(i);
+    if (u < acc) {
+      cur = i;
+      break;
+    }
+  }
+  double t = 0.0;
+  for (std::size_t s = 0; s < steps; ++s) {
+    path[s] = cur;
+    node_time[s] = t;
+    u = Uniform01(rng);
+    acc = 0.0;
+    const GraphEdge* chosen = &graph.edges.front();  // replaced: every node has an out-edge
+    for (const std::size_t k : out_edges[static_cast<std::size_t>(cur)]) {
+      const GraphEdge& e = graph.edges[k];
+      chosen = &e;
+      acc += e.probability;
+      if (u < acc) break;
+    }
+    const int k = edge_index[static_cast<std::size_t>(chosen->from * n + chosen->to)];
+    edge_loc[s] = n + k;
+    const double dt = chosen->length / graph.speed;
+    edge_mid[s] = t + dt / 2.0;
+    t += dt;
+    cur = chosen->to;
+  }
   return w;
 }
 
@@ -143,50 +203,13 @@ StudyRun RunStudyInstance(const StudyConfig& config, std::uint64_t seed, std::ui
   }
   if (config.walk_steps <= 0) return out;
 
-  // The roaming object (§4.6.2): starts at a node drawn from pi, moves with unit velocity.
+  const RoamingWalk walk = RoamingObject(problem.graph, ev[0]->stationary(),
+                                         static_cast<std::size_t>(config.walk_steps), rng);
+  const auto& path = walk.path;
+  const auto& node_time = walk.node_time;
+  const auto& edge_mid = walk.edge_mid;
+  const auto& edge_loc = walk.edge_loc;
   const auto& graph = problem.graph;
-  const int n = graph.num_nodes;
-  const Eigen::VectorXd& pi = ev[0]->stationary();
-  std::vector<int> edge_index(static_cast<std::size_t>(n * n), -1);
-  for (std::size_t k = 0; k < graph.edges.size(); ++k)
-    edge_index[static_cast<std::size_t>(graph.edges[k].from * n + graph.edges[k].to)] =
-        static_cast<int>(k);
-  // The out-edges of each node in the order of graph.edges (the order the draw accumulates in).
-  std::vector<std::vector<std::size_t>> out_edges(static_cast<std::size_t>(n));
-  for (std::size_t k = 0; k < graph.edges.size(); ++k)
-    out_edges[static_cast<std::size_t>(graph.edges[k].from)].push_back(k);
-  const auto steps = static_cast<std::size_t>(config.walk_steps);
-  std::vector<int> path(steps + 1), edge_loc(steps);
-  std::vector<double> node_time(steps + 1), edge_mid(steps);
-  double u = Uniform01(rng), acc = 0.0;
-  int cur = n - 1;
-  for (int i = 0; i < n; ++i) {
-    acc += pi(i);
-    if (u < acc) {
-      cur = i;
-      break;
-    }
-  }
-  double t = 0.0;
-  for (std::size_t s = 0; s < steps; ++s) {
-    path[s] = cur;
-    node_time[s] = t;
-    u = Uniform01(rng);
-    acc = 0.0;
-    const GraphEdge* chosen = &graph.edges.front();  // replaced: every node has an out-edge
-    for (const std::size_t k : out_edges[static_cast<std::size_t>(cur)]) {
-      const GraphEdge& e = graph.edges[k];
-      chosen = &e;
-      acc += e.probability;
-      if (u < acc) break;
-    }
-    const int k = edge_index[static_cast<std::size_t>(chosen->from * n + chosen->to)];
-    edge_loc[s] = n + k;
-    const double dt = chosen->length / graph.speed;
-    edge_mid[s] = t + dt / 2.0;
-    t += dt;
-    cur = chosen->to;
-  }
   const std::vector<double> recurrence = LocationRecurrenceTimes(graph);
   const std::uint64_t key = DeriveSeed(seed, run) ^ 0x5bd1e9955bd1e995ULL;
   // A walk depends on the placement only through its covered locations and their agent sets
@@ -206,6 +229,16 @@ StudyRun RunStudyInstance(const StudyConfig& config, std::uint64_t seed, std::ui
                 MinimumOf({out.walk[0].miss_rate, out.walk[1].miss_rate, out.walk[2].miss_rate}),
                 MinimumOf({out.walk[0].mean_age, out.walk[1].mean_age, out.walk[2].mean_age})};
   return out;
+}
+
+WalkMetrics WalkPlacement(const PlacementEvaluator& ev, const std::vector<int>& placement,
+                          int steps, std::uint64_t seed) {
+  Rng rng = MakeRng(seed, 0);
+  const RoamingWalk walk =
+      RoamingObject(ev.problem().graph, ev.stationary(), static_cast<std::size_t>(steps), rng);
+  return Walk(ev, placement, walk.path, walk.node_time, walk.edge_mid, walk.edge_loc,
+              LocationRecurrenceTimes(ev.problem().graph),
+              DeriveSeed(seed, 1) ^ 0x5bd1e9955bd1e995ULL);
 }
 
 void StudyTally::Add(const StudyRun& r) {

@@ -36,7 +36,16 @@ struct WalkMetrics {
   double false_alarm_rate = 0.0;  ///< false alarms / (steps x covered locations without the object)
   double miss_rate = 0.0;         ///< missed detections / object passages at covered locations
   double mean_age = 0.0;          ///< mean time from a detection to the next revisit of its agent
+  std::uint64_t absent = 0, false_alarms = 0;  ///< the counts behind the two rates
+  std::uint64_t passages = 0, misses = 0, detections = 0;
 };
+
+/// The walk of Table 4.3 for one placement of `ev`'s problem: `steps` steps of the roaming object
+/// (drawn from MakeRng(seed, 0)), each covered location classifying every step with its
+/// combined sensor's error rates (common random numbers from `seed`). What `vigil place --walk`
+/// prints; the sensing mission's rates agree with it (docs/sensing.md).
+WalkMetrics WalkPlacement(const PlacementEvaluator& ev, const std::vector<int>& placement,
+                          int steps, std::uint64_t seed);
 
 /// Which scheme achieved the minimum of a metric: F, M, P alone, all three equal, or two tied.
 enum class Winner { kFisher = 0, kMisclassification = 1, kPenalty = 2, kAllEqual = 3, kOther = 4 };

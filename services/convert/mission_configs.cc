@@ -4,7 +4,9 @@
 
 #include "services/convert/fuel_convert.h"
 #include "services/convert/pursuit_convert.h"
+#include "services/io/input_error.h"
 #include "sim/pursuit/pursuit_setup.h"
+#include "sim/sensing/sensing_config.h"
 #include "sim/tours/tours_config.h"
 #include "sim/visitation/visitation_config.h"
 
@@ -51,6 +53,41 @@ void ReadPursuitConfig(const pb::Scenario& sc, const std::string& source, sim::M
   spec->config = std::move(setup);
 }
 
+// sensing: the `sensing` section (sites, object, chain; the roads' lengths from `roads`) and the
+// visitation options.
+void ReadSensingConfig(const pb::Scenario& sc, const std::string& source, sim::MissionSpec* spec) {
+  auto config = std::make_shared<sim::SensingConfig>();
+  ReadHeuristic(sc, config.get());
+  const auto& s = sc.sensing();
+  if (s.estimator() == "map") {
+    config->estimator = placement::Estimator::kMap;
+  } else if (!s.estimator().empty() && s.estimator() != "mle") {
+    throw io::InputError(source, "sensing.estimator",
+                         "expected \"mle\" or \"map\", got \"" + s.estimator() + "\"");
+  }
+  config->object_mean = s.object_mean();
+  if (s.object_variance() != 0) config->object_variance = s.object_variance();
+  if (s.object_speed() != 0) config->object_speed = s.object_speed();
+  for (const auto& site : s.sites())
+    config->sites.push_back(
+        {site.stationary(), {site.variances().begin(), site.variances().end()}, site.prior()});
+  for (const auto& e : s.initial()) config->initial.emplace_back(e.node(), e.probability());
+  for (int i = 0; i < s.transitions_size(); ++i) {
+    const auto& t = s.transitions(i);
+    double length = -1;
+    for (const auto& r : sc.roads())
+      if ((r.from() == t.from() && r.to() == t.to()) ||
+          (!r.one_way() && r.from() == t.to() && r.to() == t.from()))
+        length = r.length();
+    if (length < 0)
+      throw io::InputError(
+          source, FieldPath("sensing.transitions", static_cast<std::size_t>(i), "to"),
+          "expected a node joined to `from` by a road in `roads`, got " + std::to_string(t.to()));
+    config->roads.push_back({t.from(), t.to(), length, t.probability()});
+  }
+  spec->config = std::move(config);
+}
+
 }  // namespace
 
 const std::vector<MissionConfigEntry>& MissionConfigReaders() {
@@ -58,6 +95,7 @@ const std::vector<MissionConfigEntry>& MissionConfigReaders() {
       {"visitation-team", &ReadVisitationConfig},
       {"pursuit", &ReadPursuitConfig},
       {"tours", &ReadToursConfig},
+      {"sensing", &ReadSensingConfig},
   };
   return readers;
 }

@@ -155,12 +155,28 @@ pb::Scenario ToScenario(const PlacementInput& in, const std::vector<int>& assign
   const auto& mg = in.problem.graph;
   const auto locations = mg.Locations();
   const int n = mg.num_nodes;
-  std::map<int, std::string> holders;  // location -> "A+B"
+  std::map<int, std::string> holders;            // location -> "A+B"
+  std::map<int, std::vector<double>> variances;  // location -> its agents' sensor variances
   for (std::size_t j = 0; j < assignment.size(); ++j) {
     auto& h = holders[assignment[j]];
     h += (h.empty() ? "" : "+") + in.agent_names[j];
+    variances[assignment[j]].push_back(in.problem.variances[j]);
   }
+  const Eigen::VectorXd pi = placement::StationaryDistribution(mg.TransitionMatrix());
+  const std::vector<double> priors = placement::LocationPriors(mg, pi);
   pb::Scenario s;
+  // The sensing mission's section (docs/sensing.md): one site per covered location.
+  auto* sensing = s.mutable_sensing();
+  sensing->set_estimator(in.problem.estimator == placement::Estimator::kMap ? "map" : "mle");
+  sensing->set_object_mean(in.problem.object_mean);
+  sensing->set_object_variance(in.problem.object_variance);
+  sensing->set_object_speed(mg.speed);
+  auto add_site = [&](std::uint32_t id, int l) {
+    auto* site = sensing->add_sites();
+    site->set_stationary(id);
+    for (const double v : variances[l]) site->add_variances(v);
+    site->set_prior(priors[static_cast<std::size_t>(l)]);
+  };
   s.set_name(in.name.empty() ? "placement" : in.name + " (placement)");
   s.set_description(
       "written by vigil place: stationary agents at the covered locations with "
@@ -177,6 +193,7 @@ pb::Scenario ToScenario(const PlacementInput& in, const std::vector<int>& assign
     if (h != holders.end()) {
       st->set_name(in.node_names[static_cast<std::size_t>(i)] + ": " + h->second);
       st->set_deadline(recurrence_times[static_cast<std::size_t>(i)]);
+      add_site(st->id(), i);
     } else {
       st->set_name(in.node_names[static_cast<std::size_t>(i)]);
       st->set_junction(true);
@@ -191,8 +208,11 @@ pb::Scenario ToScenario(const PlacementInput& in, const std::vector<int>& assign
     // The chain (4.1) as the pursuit intruder's model: p_ij on the edge's road (on its first
     // half when a sensor splits it; the second half is taken for sure).
     auto transition = [&](std::uint32_t from, std::uint32_t to, double p) {
-      auto* t = s.mutable_pursuit()->add_transitions();
-      t->set_from(from), t->set_to(to), t->set_probability(p);
+      for (auto* list :
+           {s.mutable_pursuit()->mutable_transitions(), sensing->mutable_transitions()}) {
+        auto* t = list->Add();
+        t->set_from(from), t->set_to(to), t->set_probability(p);
+      }
     };
     if (h == holders.end()) {
       auto* road = s.add_roads();
@@ -212,6 +232,7 @@ pb::Scenario ToScenario(const PlacementInput& in, const std::vector<int>& assign
     st->mutable_position()->set_x(mid.x());
     st->mutable_position()->set_y(mid.y());
     st->set_deadline(recurrence_times[static_cast<std::size_t>(l)]);
+    add_site(next_id, l);
     for (auto [u, v] : {std::pair{a, next_id}, std::pair{next_id, b}}) {
       auto* road = s.add_roads();
       road->set_from(u);
@@ -222,12 +243,14 @@ pb::Scenario ToScenario(const PlacementInput& in, const std::vector<int>& assign
     transition(a, next_id, e.probability);
     transition(next_id, b, 1.0);
   }
-  // Where the intruder enters: the chain's stationary distribution over the graph's nodes.
-  const Eigen::VectorXd pi = placement::StationaryDistribution(mg.TransitionMatrix());
+  // Where the intruder enters, and where the sensed object starts: the chain's stationary
+  // distribution over the graph's nodes.
   for (int i = 0; i < n; ++i) {
-    auto* entry = s.mutable_pursuit()->add_initial();
-    entry->set_node(in.node_ids[static_cast<std::size_t>(i)]);
-    entry->set_probability(pi(i));
+    for (auto* list : {s.mutable_pursuit()->mutable_initial(), sensing->mutable_initial()}) {
+      auto* entry = list->Add();
+      entry->set_node(in.node_ids[static_cast<std::size_t>(i)]);
+      entry->set_probability(pi(i));
+    }
   }
   return s;
 }
@@ -238,6 +261,11 @@ pb::Scenario MergeIntoTemplate(const pb::Scenario& placed, const pb::Scenario& t
   out.set_description(placed.description() + " (mission from a template: " + tmpl.name() + ")");
   *out.mutable_stationary() = placed.stationary();
   *out.mutable_roads() = placed.roads();
+  // Sensing (Chapter 4): the placement's sites and chain, whatever the template said.
+  if (tmpl.has_sensing() || tmpl.runtime().mission() == "sensing")
+    *out.mutable_sensing() = placed.sensing();
+  else
+    out.clear_sensing();
   if (!tmpl.has_pursuit()) return out;
   // Pursuit (§3.3): the placement's chain is the intruder's model (its entries and transitions
   // replace the template's, which name the template's nodes), and the base joins the network by

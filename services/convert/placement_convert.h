@@ -44,7 +44,9 @@ std::string LocationLabel(const PlacementInput& in, const placement::Location& l
 /// Colocated agents are one entry (they are one combined sensor, §4.1.2). The chain (4.1) goes in
 /// the `pursuit` section as the intruder's model: `initial` = the stationary distribution over the
 /// graph's nodes, `transitions` = p_ij on each edge's road (a split edge: p_ij to its midpoint,
-/// 1 from there); the other pursuit fields are left to a template.
+/// 1 from there); the other pursuit fields are left to a template. The `sensing` section holds the
+/// same chain, one site per covered location (its agents' variances, its prior (4.33)) and the
+/// object and estimator (docs/sensing.md).
 pb::Scenario ToScenario(const PlacementInput& in, const std::vector<int>& assignment,
                         const std::vector<double>& recurrence_times);
 

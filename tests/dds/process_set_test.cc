@@ -17,6 +17,7 @@
 
 #include "services/io/recording.h"
 #include "tests/dds/set_support.h"
+#include "tests/support/sensing_example.h"
 #include "tests/support/test_support.h"
 #include "tools/common/run_summary.h"
 
@@ -174,6 +175,26 @@ TEST(PursuitOverDds, APlacedMissionWithJunctionsFliesAsOneProcessWould) {
     EXPECT_EQ(std::string(p["name"]).find("sensor/1"), std::string::npos) << "node 1 is a junction";
   EXPECT_TRUE(
       EqualsInProcessRun(run.File("run.vrec"), dir.File("s.json"), {"--mission-time", "20"}));
+}
+
+// The sensing mission: the world walks the object, each sensor process draws its readings, the
+// agents collect them and the planner fuses them; the recording is the one process's.
+TEST(SensingOverDds, TheSetMeasuresAndCollectsAsOneProcessWould) {
+  test::ScratchDir dir("dds-sensing");
+  const auto placed = test::PlaceSensingExample(dir, 0);
+  ASSERT_FALSE(placed.scenario.empty()) << placed.walk;
+  test::ScratchDir run("dds-sensing-run");
+  const auto r = Launch(run, 181, "central", "1000", placed.scenario);
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err << SetLogs(run);
+  EXPECT_NE(r.out.find("sensing (fused"), std::string::npos) << r.out;
+  const auto rec = io::ReadRecording(run.File("run.vrec"));
+  const auto spec = runsum::SpecOfRecording(rec, run.File("run.vrec"));
+  std::uint64_t scored = 0;
+  for (const auto& site : runsum::MetricsOfRecording(rec, spec).sensing)
+    scored += site.absent + site.present;
+  EXPECT_GT(scored, 150u) << "readings collected and scored";
+  EXPECT_TRUE(
+      EqualsInProcessRun(run.File("run.vrec"), placed.scenario, {"--mission-time", "1000"}));
 }
 
 TEST(ProcessSetStop, SigintStopsEveryProcessAndClosesTheRecording) {

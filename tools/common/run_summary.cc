@@ -86,6 +86,26 @@ void PrintSummary(std::ostream& os, const sim::MissionSpec& spec, const sim::Run
     if (const double rate = ScheduleCostRate(spec); rate > 0)
       os << "  schedule's rate:  " << Fixed(rate, 4) << " (vigil tours, 3.35)\n";
   }
+  if (!m.sensing.empty()) {
+    os << "  sensing (fused, classified against each site's threshold, scored against the truth):\n"
+       << "     site  false alarms  (rate / model)      missed  (rate / model)  mean age  "
+          "uncollected\n";
+    for (const auto& s : m.sensing) {
+      char line[200];
+      std::snprintf(
+          line, sizeof line,
+          "  %7u  %5llu/%-6llu (%.4f / %.4f)  %4llu/%-4llu (%.4f / %.4f)  %8.3f  %6llu\n", s.id,
+          static_cast<unsigned long long>(s.false_alarms),
+          static_cast<unsigned long long>(s.absent),
+          s.absent ? static_cast<double>(s.false_alarms) / static_cast<double>(s.absent) : 0.0,
+          s.model_false_alarm, static_cast<unsigned long long>(s.missed),
+          static_cast<unsigned long long>(s.present),
+          s.present ? static_cast<double>(s.missed) / static_cast<double>(s.present) : 0.0,
+          s.model_miss, s.detections ? s.age_sum / static_cast<double>(s.detections) : 0.0,
+          static_cast<unsigned long long>(s.uncollected));
+      os << line;
+    }
+  }
   if (m.intruders > 0)
     os << "  intruders:        " << m.intruders << "   captured: " << m.captured
        << "   reached the base: " << m.lost << "   capture index: " << Fixed(m.CaptureIndex())
@@ -143,6 +163,18 @@ nlohmann::json SummaryJson(const sim::MissionSpec& spec, const sim::RunMetrics& 
   j["fuel_cost"] = m.fuel_cost;
   j["periodic_cost_rate"] = m.PeriodicCostRate();
   j["schedule_cost_rate"] = ScheduleCostRate(spec);
+  for (const auto& s : m.sensing)
+    j["sensing"].push_back(
+        {{"id", s.id},
+         {"absent", s.absent},
+         {"false_alarms", s.false_alarms},
+         {"present", s.present},
+         {"missed", s.missed},
+         {"detections", s.detections},
+         {"mean_age", s.detections ? s.age_sum / static_cast<double>(s.detections) : 0.0},
+         {"model_false_alarm", s.model_false_alarm},
+         {"model_miss", s.model_miss},
+         {"uncollected", s.uncollected}});
   j["all_visited"] = m.AllVisited();
   j["wall_seconds"] = t.wall_seconds;
   j["steps_per_second"] = t.wall_seconds > 0 ? static_cast<double>(t.steps) / t.wall_seconds : 0.0;

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/placement/solver.h"
+#include "core/placement/study.h"
 #include "services/convert/placement_convert.h"
 #include "services/convert/runtime_convert.h"
 #include "services/io/input_error.h"
@@ -205,6 +206,8 @@ int RunPlace(const std::vector<std::string>& args) {
   std::string plot_path, scenario_path, json_path, template_path;
   std::vector<double> agents;
   int k = 2;
+  int walk = 0;
+  std::uint64_t walk_seed = 1;
   double time_limit = 0.0;
   p.Positional("GRAPH.json", "the graph, Markov model and sensors (idl/proto/placement.proto)",
                &graph_path);
@@ -226,8 +229,14 @@ int RunPlace(const std::vector<std::string>& args) {
            "--write-scenario: a scenario whose mobile agents, base and mission sections the "
            "written file keeps (e.g. sim/scenarios/visitation-team.json), so vigil launch runs it",
            &template_path);
+  p.Option("walk",
+           "also walk the roaming object this many steps over each placement and print its false "
+           "alarms, missed detections and detection age (Table 4.3 of the study, §4.6.2)",
+           &walk);
+  p.Option("walk-seed", "seed of --walk", &walk_seed);
   p.Option("json", "write the result as JSON", &json_path);
   p.Parse(args);
+  if (walk < 0) throw cli::UsageError("--walk must be >= 0");
   if (!template_path.empty() && scenario_path.empty())
     throw cli::UsageError("--template needs --write-scenario");
   if (k < 1) throw cli::UsageError("--k must be >= 1");
@@ -277,6 +286,26 @@ int RunPlace(const std::vector<std::string>& args) {
     std::printf(" %u:%.4f", in.node_ids[static_cast<std::size_t>(i)], pi(i));
   std::printf("\n");
   for (const auto& s : schemes) PrintScheme(s, kind, recurrence);
+  std::vector<WalkMetrics> walks;
+  if (walk > 0) {
+    std::printf("\nwalk of the roaming object (§4.6.2, %d steps, seed %llu):\n", walk,
+                static_cast<unsigned long long>(walk_seed));
+    std::printf("  %-18s  %-28s  %-28s  %s\n", "objective", "false alarms (rate +/- 95 %)",
+                "missed (rate +/- 95 %)", "mean age");
+    for (const auto& s : schemes) {
+      const PlacementEvaluator ev(s.input.problem);
+      walks.push_back(WalkPlacement(ev, s.result.assignment, walk, walk_seed));
+      const WalkMetrics& w = walks.back();
+      const Proportion fa = ProportionOf(w.false_alarms, w.absent);
+      const Proportion md = ProportionOf(w.misses, w.passages);
+      std::printf("  %-18s  %6llu/%-7llu %.4f +/- %.4f  %5llu/%-6llu %.4f +/- %.4f  %.3f\n",
+                  ObjectiveName(s.objective).c_str(),
+                  static_cast<unsigned long long>(w.false_alarms),
+                  static_cast<unsigned long long>(w.absent), fa.p, fa.half_width,
+                  static_cast<unsigned long long>(w.misses),
+                  static_cast<unsigned long long>(w.passages), md.p, md.half_width, w.mean_age);
+    }
+  }
 
   if (!plot_path.empty()) {
     DrawPlacement(schemes, estimator, plot_path);
@@ -311,7 +340,20 @@ int RunPlace(const std::vector<std::string>& args) {
     doc["estimator"] = estimator;
     doc["solver"] = solver;
     doc["stationary_distribution"] = std::vector<double>(pi.data(), pi.data() + pi.size());
-    for (const auto& s : schemes) doc["schemes"].push_back(SchemeJson(s, recurrence));
+    for (std::size_t i = 0; i < schemes.size(); ++i) {
+      nlohmann::json j = SchemeJson(schemes[i], recurrence);
+      if (i < walks.size())
+        j["walk"] = {{"steps", walk},
+                     {"seed", walk_seed},
+                     {"absent", walks[i].absent},
+                     {"false_alarms", walks[i].false_alarms},
+                     {"false_alarm_rate", walks[i].false_alarm_rate},
+                     {"passages", walks[i].passages},
+                     {"misses", walks[i].misses},
+                     {"miss_rate", walks[i].miss_rate},
+                     {"mean_age", walks[i].mean_age}};
+      doc["schemes"].push_back(j);
+    }
     out::WriteJson(json_path, doc);
   }
   if (ctrl_c.interrupted()) return kInterruptedExit;
