@@ -1,5 +1,6 @@
 #include "sim/mission.h"
 
+#include "sim/marsupial/marsupial_pair.h"
 #include "sim/pursuit/pursuit_runtime_mission.h"
 #include "sim/sensing/sensing_mission.h"
 #include "sim/tours/tours_mission.h"
@@ -12,6 +13,9 @@ std::unique_ptr<SensorModel> Mission::MakeSensorModel(const MissionSpec&, std::u
   return nullptr;
 }
 Validation Mission::Validate(const MissionSpec&) const { return std::nullopt; }
+std::unique_ptr<Component> Mission::MakeAgent(const MissionSpec&, std::uint32_t) const {
+  return nullptr;
+}
 
 namespace {
 const std::vector<std::unique_ptr<Mission>>& Missions() {
@@ -21,6 +25,7 @@ const std::vector<std::unique_ptr<Mission>>& Missions() {
     v->push_back(std::make_unique<PursuitRuntimeMission>());
     v->push_back(std::make_unique<ToursMission>());
     v->push_back(std::make_unique<SensingMission>());
+    v->push_back(std::make_unique<MarsupialMission>());
     return v;
   }();
   return *missions;

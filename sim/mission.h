@@ -49,6 +49,9 @@ class Mission {
   /// Default: the sensor detects nothing (pure visitation).
   virtual std::unique_ptr<SensorModel> MakeSensorModel(const MissionSpec& spec,
                                                        std::uint32_t stationary) const;
+  /// The component of mobile agent `id` when the mission flies its agents itself (the marsupial
+  /// pair follows solved paths); nullptr (the default): the runtime's AgentComponent.
+  virtual std::unique_ptr<Component> MakeAgent(const MissionSpec& spec, std::uint32_t id) const;
   /// Whether agents can decide for themselves (the decentralized variant, and the failover when
   /// the planner is lost). Default: yes.
   virtual bool SupportsDecentralized() const { return true; }
@@ -57,7 +60,7 @@ class Mission {
 };
 
 /// The mission named `name`, or nullptr. Known: "visitation-team", "pursuit", "tours",
-/// "sensing".
+/// "sensing", "marsupial".
 const Mission* FindMission(const std::string& name);
 /// Names of the known missions, for error messages.
 std::vector<std::string> MissionNames();

@@ -71,7 +71,10 @@ std::vector<std::unique_ptr<Component>> MakeComponents(const ProcessSpec& p,
       for (auto id : p.ids) c.push_back(std::make_unique<SensorComponent>(spec, *mission, id));
       break;
     case Role::kAgent:
-      c.push_back(std::make_unique<AgentComponent>(spec, *mission, p.ids.at(0)));
+      if (auto own = mission->MakeAgent(spec, p.ids.at(0)))
+        c.push_back(std::move(own));
+      else
+        c.push_back(std::make_unique<AgentComponent>(spec, *mission, p.ids.at(0)));
       break;
     case Role::kPlanner:
       c.push_back(std::make_unique<PlannerComponent>(spec, *mission));

@@ -65,6 +65,10 @@ struct RunMetrics {
   std::uint32_t intruders = 0, captured = 0, lost = 0;
   /// Agents that ran dry (AgentState::out_of_fuel; the world records a kOutOfFuel event).
   std::uint32_t out_of_fuel = 0;
+  /// Marsupial mission: when the pair's information reached I_f (5.75) and the signal returned by
+  /// then, J (5.79), as the world integrated them; reached = false if the run ended first.
+  bool pair_reached = false;
+  double pair_final_time = 0.0, pair_cost = 0.0;
   /// Sensing mission: one entry per site, in scenario order (empty in other missions).
   std::vector<SensingMetrics> sensing;
   /// Every purchase at a priced depot, in time order, and what they cost together.

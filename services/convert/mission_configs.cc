@@ -5,6 +5,7 @@
 #include "services/convert/fuel_convert.h"
 #include "services/convert/pursuit_convert.h"
 #include "services/io/input_error.h"
+#include "sim/marsupial/marsupial_pair.h"
 #include "sim/pursuit/pursuit_setup.h"
 #include "sim/sensing/sensing_config.h"
 #include "sim/tours/tours_config.h"
@@ -88,6 +89,29 @@ void ReadSensingConfig(const pb::Scenario& sc, const std::string& source, sim::M
   spec->config = std::move(config);
 }
 
+// marsupial: the `marsupial_pair` section, the base as the carrier's start, the agents' speeds.
+void ReadMarsupialConfig(const pb::Scenario& sc, const std::string&, sim::MissionSpec* spec) {
+  if (!sc.has_marsupial_pair()) return;  // Validate() names the missing section
+  const auto& m = sc.marsupial_pair();
+  auto config = std::make_shared<sim::MarsupialPairConfig>();
+  config->carrier = m.carrier(), config->passenger = m.passenger();
+  auto& p = config->problem;
+  p.name = sc.name();
+  p.carrier_start = spec->base;
+  if (const auto* c = spec->Mobile(m.carrier())) p.carrier.speed = c->speed;
+  if (const auto* q = spec->Mobile(m.passenger())) p.passenger.speed = q->speed;
+  p.carrier.sensor_quality = m.carrier_sensor_quality(),
+  p.carrier.signature = m.carrier_signature();
+  p.passenger.sensor_quality = m.passenger_sensor_quality();
+  p.passenger.signature = m.passenger_signature();
+  p.reflectivity = m.reflectivity(), p.sensor_constant = m.sensor_constant();
+  p.information = m.information();
+  if (m.starts() != 0) config->options.starts = static_cast<int>(m.starts());
+  if (m.grid() != 0) config->options.grid = static_cast<int>(m.grid());
+  if (m.seed() != 0) config->options.seed = m.seed();
+  spec->config = std::move(config);
+}
+
 }  // namespace
 
 const std::vector<MissionConfigEntry>& MissionConfigReaders() {
@@ -96,6 +120,7 @@ const std::vector<MissionConfigEntry>& MissionConfigReaders() {
       {"pursuit", &ReadPursuitConfig},
       {"tours", &ReadToursConfig},
       {"sensing", &ReadSensingConfig},
+      {"marsupial", &ReadMarsupialConfig},
   };
   return readers;
 }

@@ -197,6 +197,18 @@ TEST(SensingOverDds, TheSetMeasuresAndCollectsAsOneProcessWould) {
       EqualsInProcessRun(run.File("run.vrec"), placed.scenario, {"--mission-time", "1000"}));
 }
 
+// The marsupial pair: the carrier and the passenger processes fly their solved paths, the world
+// integrates I and J; the recording (the "information reached" event with J included) is the one
+// process's.
+TEST(MarsupialOverDds, ThePairFliesAsOneProcessWould) {
+  const std::string scenario = "sim/scenarios/marsupial-pair.json";
+  test::ScratchDir dir("dds-marsupial");
+  const auto r = Launch(dir, 182, "central", "5", scenario);
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err << SetLogs(dir);
+  EXPECT_NE(r.out.find("I_f reached at t_f = 4.666"), std::string::npos) << r.out;
+  EXPECT_TRUE(EqualsInProcessRun(dir.File("run.vrec"), scenario, {"--mission-time", "5"}));
+}
+
 TEST(ProcessSetStop, SigintStopsEveryProcessAndClosesTheRecording) {
   test::ScratchDir dir("dds-sigint");
   const auto shm_before = ShmEntries();

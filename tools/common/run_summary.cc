@@ -11,6 +11,7 @@
 #include "services/convert/runtime_convert.h"
 #include "services/io/json_message.h"
 #include "services/io/record_codec.h"
+#include "sim/marsupial/marsupial_pair.h"
 #include "sim/tours/tours_mission.h"
 #include "tools/common/output.h"
 
@@ -106,6 +107,18 @@ void PrintSummary(std::ostream& os, const sim::MissionSpec& spec, const sim::Run
       os << line;
     }
   }
+  if (spec.ConfigAs<sim::MarsupialPairConfig>() != nullptr) {
+    const auto& solved = sim::SolvedPair(*spec.ConfigAs<sim::MarsupialPairConfig>());
+    os << "  marsupial pair:   ";
+    if (m.pair_reached)
+      os << "I_f reached at t_f = " << Fixed(m.pair_final_time, 5)
+         << ", J = " << Fixed(m.pair_cost, 6);
+    else
+      os << "I_f not reached by the end of the run";
+    os << "   (vigil marsupial: t_f = " << Fixed(solved.trajectory.final_time, 5)
+       << ", J = " << Fixed(solved.cost, 6)
+       << ", release at t = " << Fixed(solved.trajectory.alpha, 5) << ")\n";
+  }
   if (m.intruders > 0)
     os << "  intruders:        " << m.intruders << "   captured: " << m.captured
        << "   reached the base: " << m.lost << "   capture index: " << Fixed(m.CaptureIndex())
@@ -163,6 +176,13 @@ nlohmann::json SummaryJson(const sim::MissionSpec& spec, const sim::RunMetrics& 
   j["fuel_cost"] = m.fuel_cost;
   j["periodic_cost_rate"] = m.PeriodicCostRate();
   j["schedule_cost_rate"] = ScheduleCostRate(spec);
+  if (const auto* pair = spec.ConfigAs<sim::MarsupialPairConfig>()) {
+    const auto& solved = sim::SolvedPair(*pair);
+    j["marsupial_pair"] = {
+        {"reached", m.pair_reached},  {"final_time", m.pair_final_time},
+        {"cost", m.pair_cost},        {"solver_final_time", solved.trajectory.final_time},
+        {"solver_cost", solved.cost}, {"release_time", solved.trajectory.alpha}};
+  }
   for (const auto& s : m.sensing)
     j["sensing"].push_back(
         {{"id", s.id},

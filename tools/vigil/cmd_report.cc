@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "services/io/record_codec.h"
+#include "sim/marsupial/marsupial_pair.h"
 #include "tools/common/cli.h"
 #include "tools/common/output.h"
 #include "tools/common/plot.h"
@@ -50,9 +51,13 @@ int Report(const std::vector<std::string>& args) {
         slack[i].x.push_back(w->time), slack[i].y.push_back(w->slack[i]);
     } else if (const auto* a = std::get_if<sim::AgentState>(&e.payload)) {
       auto [it, fresh] = agent_index.emplace(a->agent, tracks.size());
-      if (fresh) {
-        tracks.push_back({"agent " + std::to_string(a->agent)});
-        fuel.push_back({"agent " + std::to_string(a->agent)});
+      if (fresh) {  // named as the scenario names the agent ("carrier", "uav1"), else by id
+        const sim::MobileSpec* m = spec.Mobile(a->agent);
+        const std::string name = m != nullptr && !m->name.empty()
+                                     ? m->name + " (" + std::to_string(a->agent) + ")"
+                                     : "agent " + std::to_string(a->agent);
+        tracks.push_back({name});
+        fuel.push_back({name});
       }
       tracks[it->second].x.push_back(a->x), tracks[it->second].y.push_back(a->y);
       fuel[it->second].x.push_back(e.time), fuel[it->second].y.push_back(a->fuel);
@@ -107,6 +112,12 @@ int Report(const std::vector<std::string>& args) {
       plot::Series base{"base", plot::Style::kPoints, {spec.base.x()}, {spec.base.y()}};
       base.point_type = 5, base.point_size = 2, base.color = "red";
       panel.series.push_back(base);
+    }
+    if (const auto* pair = spec.ConfigAs<sim::MarsupialPairConfig>()) {  // Chapter 5
+      const Point2 release = sim::SolvedPair(*pair).trajectory.ReleasePoint();
+      plot::Series r{"release point", plot::Style::kPoints, {release.x()}, {release.y()}};
+      r.point_type = 9, r.point_size = 2.5, r.color = "dark-green";
+      panel.series.push_back(r);
     }
     if (!spec.depots.empty()) {  // priced depots (§3.2): squares, labelled with their price
       plot::Series depots{"depots (price)", plot::Style::kPoints}, prices{"", plot::Style::kLabels};
