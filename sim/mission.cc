@@ -1,6 +1,7 @@
 #include "sim/mission.h"
 
 #include "sim/marsupial/marsupial_pair.h"
+#include "sim/mixed/mixed_mission.h"
 #include "sim/pursuit/pursuit_runtime_mission.h"
 #include "sim/sensing/sensing_mission.h"
 #include "sim/tours/tours_mission.h"
@@ -26,6 +27,7 @@ const std::vector<std::unique_ptr<Mission>>& Missions() {
     v->push_back(std::make_unique<ToursMission>());
     v->push_back(std::make_unique<SensingMission>());
     v->push_back(std::make_unique<MarsupialMission>());
+    v->push_back(std::make_unique<MixedMission>());
     return v;
   }();
   return *missions;

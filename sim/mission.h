@@ -60,7 +60,7 @@ class Mission {
 };
 
 /// The mission named `name`, or nullptr. Known: "visitation-team", "pursuit", "tours",
-/// "sensing", "marsupial".
+/// "sensing", "marsupial", "mixed".
 const Mission* FindMission(const std::string& name);
 /// Names of the known missions, for error messages.
 std::vector<std::string> MissionNames();

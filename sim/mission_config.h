@@ -10,7 +10,8 @@
 namespace vigil::sim {
 
 /// Base of every mission's own configuration; polymorphic so MissionSpec::ConfigAs<T>() can tell
-/// one mission's struct from another's.
+/// one mission's struct from another's. Derive from it virtually: a mission that composes others
+/// (sim/mixed) derives from their configurations at once, and ConfigAs<T>() finds each.
 class MissionConfig {
  public:
   virtual ~MissionConfig() = default;

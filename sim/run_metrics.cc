@@ -80,7 +80,7 @@ void MetricsAccumulator::Add(const Envelope& e) {
       if (ev->text == kIntruderEnter) ++m_.intruders;
       if (ev->text == kIntruderCaptured) ++m_.captured;
       if (ev->text == kIntruderLost) ++m_.lost;
-      if (ev->text == "information reached")  // sim/marsupial/marsupial_pair.h
+      if (ev->text == kInformationReached)
         m_.pair_reached = true, m_.pair_final_time = ev->time, m_.pair_cost = ev->value;
     }
   } else if (const auto* r = std::get_if<SensorReport>(&e.payload); r && sensing_ != nullptr) {

@@ -6,6 +6,7 @@
 #include "services/convert/pursuit_convert.h"
 #include "services/io/input_error.h"
 #include "sim/marsupial/marsupial_pair.h"
+#include "sim/mixed/mixed_mission.h"
 #include "sim/pursuit/pursuit_setup.h"
 #include "sim/sensing/sensing_config.h"
 #include "sim/tours/tours_config.h"
@@ -56,9 +57,8 @@ void ReadPursuitConfig(const pb::Scenario& sc, const std::string& source, sim::M
 
 // sensing: the `sensing` section (sites, object, chain; the roads' lengths from `roads`) and the
 // visitation options.
-void ReadSensingConfig(const pb::Scenario& sc, const std::string& source, sim::MissionSpec* spec) {
-  auto config = std::make_shared<sim::SensingConfig>();
-  ReadHeuristic(sc, config.get());
+void FillSensing(const pb::Scenario& sc, const std::string& source, sim::SensingConfig* config) {
+  ReadHeuristic(sc, config);
   const auto& s = sc.sensing();
   if (s.estimator() == "map") {
     config->estimator = placement::Estimator::kMap;
@@ -86,18 +86,25 @@ void ReadSensingConfig(const pb::Scenario& sc, const std::string& source, sim::M
           "expected a node joined to `from` by a road in `roads`, got " + std::to_string(t.to()));
     config->roads.push_back({t.from(), t.to(), length, t.probability()});
   }
+}
+
+void ReadSensingConfig(const pb::Scenario& sc, const std::string& source, sim::MissionSpec* spec) {
+  auto config = std::make_shared<sim::SensingConfig>();
+  FillSensing(sc, source, config.get());
   spec->config = std::move(config);
 }
 
 // marsupial: the `marsupial_pair` section, the base as the carrier's start, the agents' speeds.
-void ReadMarsupialConfig(const pb::Scenario& sc, const std::string&, sim::MissionSpec* spec) {
-  if (!sc.has_marsupial_pair()) return;  // Validate() names the missing section
+void FillPair(const pb::Scenario& sc, const sim::MissionSpec& spec_so_far,
+              sim::MarsupialPairConfig* config) {
+  const sim::MissionSpec* spec = &spec_so_far;
   const auto& m = sc.marsupial_pair();
-  auto config = std::make_shared<sim::MarsupialPairConfig>();
   config->carrier = m.carrier(), config->passenger = m.passenger();
   auto& p = config->problem;
   p.name = sc.name();
-  p.carrier_start = spec->base;
+  p.carrier_start =
+      m.has_carrier_start() ? Point2(m.carrier_start().x(), m.carrier_start().y()) : spec->base;
+  config->start_given = m.has_carrier_start();
   if (const auto* c = spec->Mobile(m.carrier())) p.carrier.speed = c->speed;
   if (const auto* q = spec->Mobile(m.passenger())) p.passenger.speed = q->speed;
   p.carrier.sensor_quality = m.carrier_sensor_quality(),
@@ -109,6 +116,21 @@ void ReadMarsupialConfig(const pb::Scenario& sc, const std::string&, sim::Missio
   if (m.starts() != 0) config->options.starts = static_cast<int>(m.starts());
   if (m.grid() != 0) config->options.grid = static_cast<int>(m.grid());
   if (m.seed() != 0) config->options.seed = m.seed();
+}
+
+void ReadMarsupialConfig(const pb::Scenario& sc, const std::string&, sim::MissionSpec* spec) {
+  if (!sc.has_marsupial_pair()) return;  // Validate() names the missing section
+  auto config = std::make_shared<sim::MarsupialPairConfig>();
+  FillPair(sc, *spec, config.get());
+  spec->config = std::move(config);
+}
+
+// mixed: the sensing mission's part and the pair's, in one configuration (sim/mixed).
+void ReadMixedConfig(const pb::Scenario& sc, const std::string& source, sim::MissionSpec* spec) {
+  auto config = std::make_shared<sim::MixedConfig>();
+  FillSensing(sc, source, config.get());
+  if (sc.has_marsupial_pair()) FillPair(sc, *spec, config.get());
+  config->has_pair = sc.has_marsupial_pair();
   spec->config = std::move(config);
 }
 
@@ -121,6 +143,7 @@ const std::vector<MissionConfigEntry>& MissionConfigReaders() {
       {"tours", &ReadToursConfig},
       {"sensing", &ReadSensingConfig},
       {"marsupial", &ReadMarsupialConfig},
+      {"mixed", &ReadMixedConfig},
   };
   return readers;
 }

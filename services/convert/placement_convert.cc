@@ -262,7 +262,8 @@ pb::Scenario MergeIntoTemplate(const pb::Scenario& placed, const pb::Scenario& t
   *out.mutable_stationary() = placed.stationary();
   *out.mutable_roads() = placed.roads();
   // Sensing (Chapter 4): the placement's sites and chain, whatever the template said.
-  if (tmpl.has_sensing() || tmpl.runtime().mission() == "sensing")
+  if (tmpl.has_sensing() || tmpl.runtime().mission() == "sensing" ||
+      tmpl.runtime().mission() == "mixed")
     *out.mutable_sensing() = placed.sensing();
   else
     out.clear_sensing();

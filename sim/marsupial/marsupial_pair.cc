@@ -67,7 +67,7 @@ class PairAgent : public Component {
 class PairTruth : public GroundTruth {
  public:
   explicit PairTruth(const MissionSpec& spec) : config_(ConfigOf(spec)), integrator_(config_) {}
-  void Step(const StepContext&, std::span<const Envelope> inbox, WorldState& w,
+  void Step(const StepContext&, std::span<const Envelope> inbox, WorldState&,
             Outbox& out) override {
     bool have_c = false, have_p = false;
     Point2 c = Point2::Zero(), p = Point2::Zero();
@@ -87,7 +87,6 @@ class PairTruth : public GroundTruth {
       }
       c_ = c, p_ = p, t_ = t, have_previous_ = true;
     }
-    w.truth = {integrator_.information(), integrator_.cost()};
   }
 
  private:
@@ -168,30 +167,40 @@ std::unique_ptr<Component> MarsupialMission::MakeAgent(const MissionSpec& spec,
   return std::make_unique<PairAgent>(spec, id);
 }
 
-Validation MarsupialMission::Validate(const MissionSpec& spec) const {
+Validation ValidatePair(const MissionSpec& spec) {
   const auto* c = spec.ConfigAs<MarsupialPairConfig>();
   if (c == nullptr)
     return FieldError{"marsupial_pair", "a marsupial_pair section (the pair's parameters)", "none"};
-  if (spec.mobile.size() != 2 || spec.Mobile(c->carrier) == nullptr ||
-      spec.Mobile(c->passenger) == nullptr || c->carrier == c->passenger)
+  if (spec.Mobile(c->carrier) == nullptr || spec.Mobile(c->passenger) == nullptr ||
+      c->carrier == c->passenger)
     return FieldError{"marsupial_pair.carrier",
-                      "the ids of the two mobile agents: the carrier and the passenger",
+                      "the ids of two mobile agents: the carrier and the passenger",
                       std::to_string(c->carrier) + ", " + std::to_string(c->passenger)};
-  for (const auto& m : spec.mobile)
-    if (m.start_node != kBaseNode)
-      return FieldError{"mobile", "both agents starting at the base (the carrier's start, 5.68)",
-                        "agent " + std::to_string(m.id) + " elsewhere"};
-  if (spec.stationary.size() != 1 || spec.stationary[0].position.norm() != 0.0)
-    return FieldError{"stationary",
-                      "one stationary agent at the origin (the object and the opponent's sensor)",
-                      std::to_string(spec.stationary.size()) + " entries"};
-  if (!spec.has_base) return FieldError{"depots", "a base: the carrier's start (5.68)", "none"};
+  if (!c->start_given) {
+    for (const std::uint32_t id : {c->carrier, c->passenger})
+      if (spec.Mobile(id)->start_node != kBaseNode)
+        return FieldError{"mobile", "the pair starting at the base (the carrier's start, 5.68)",
+                          "agent " + std::to_string(id) + " elsewhere"};
+    if (!spec.has_base)
+      return FieldError{"depots", "a base, or marsupial_pair.carrier_start (5.68)", "none"};
+  }
   if (auto e = c->problem.Validate()) return e;
   if (auto e = c->options.Validate()) return e;
   const auto& r = SolvedPair(*c);
   if (!r.HasAnswer())
     return FieldError{"marsupial_pair", "a problem core/marsupial solves", r.message};
   return std::nullopt;
+}
+
+Validation MarsupialMission::Validate(const MissionSpec& spec) const {
+  if (spec.mobile.size() != 2)
+    return FieldError{"mobile", "two mobile agents: the carrier and the passenger",
+                      std::to_string(spec.mobile.size())};
+  if (spec.stationary.size() != 1 || spec.stationary[0].position.norm() != 0.0)
+    return FieldError{"stationary",
+                      "one stationary agent at the origin (the object and the opponent's sensor)",
+                      std::to_string(spec.stationary.size()) + " entries"};
+  return ValidatePair(spec);
 }
 
 }  // namespace vigil::sim

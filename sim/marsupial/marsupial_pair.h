@@ -22,10 +22,12 @@
 namespace vigil::sim {
 
 /// The mission's configuration (scenario section `marsupial_pair`).
-struct MarsupialPairConfig : MissionConfig {
+struct MarsupialPairConfig : virtual MissionConfig {
   std::uint32_t carrier = 1, passenger = 2;  ///< mobile agent ids
-  marsupial::MarsupialProblem problem;       ///< carrier_start = the base
+  marsupial::MarsupialProblem problem;       ///< carrier_start = the base, unless given
   marsupial::SolverOptions options;
+  bool start_given =
+      false;  ///< marsupial_pair.carrier_start set: the pair need not start at the base
 };
 
 /// The solver's answer for `c` (kFeasible, or the reason it has none), solved once per process.
@@ -58,6 +60,10 @@ class PairIntegrator {
   bool done_ = false;
 };
 
+/// The pair's part of a scenario, whichever mission flies it: the ids of two mobile agents that
+/// start at the base, the plain problem, a solvable one.
+Validation ValidatePair(const MissionSpec& spec);
+
 class MarsupialMission : public Mission {
  public:
   std::string Name() const override { return "marsupial"; }
@@ -69,8 +75,5 @@ class MarsupialMission : public Mission {
   /// at the carrier's start, speeds as in the section, and a solvable problem.
   Validation Validate(const MissionSpec& spec) const override;
 };
-
-/// MissionEvent text when the information reaches I_f: value = J (5.79), slack = I, time = t_f.
-inline constexpr const char* kInformationReached = "information reached";
 
 }  // namespace vigil::sim

@@ -67,6 +67,9 @@ inline constexpr const char* kIntruderEnter = "intruder enter";
 inline constexpr const char* kIntruderPass = "intruder pass";
 inline constexpr const char* kIntruderCaptured = "intruder captured";  ///< agent = the capturer
 inline constexpr const char* kIntruderLost = "intruder lost";          ///< at the base
+/// The marsupial mission's kMission event when the pair's information reaches I_f (5.75):
+/// value = J (5.79), slack = I, time = t_f.
+inline constexpr const char* kInformationReached = "information reached";
 
 struct MissionEvent {
   EventKind kind = EventKind::kVisit;

@@ -11,7 +11,7 @@
 
 namespace vigil::sim {
 
-struct VisitationConfig : MissionConfig {
+struct VisitationConfig : virtual MissionConfig {
   /// Next-destination heuristic of §3.1.5: edf, mmK or msK (sim/visitation/next_destination.h).
   std::string heuristic = "edf";
   /// Fuel an agent keeps beyond the way to its choice and back to the base (§3.3.1 refuelling).

@@ -209,6 +209,18 @@ TEST(MarsupialOverDds, ThePairFliesAsOneProcessWould) {
   EXPECT_TRUE(EqualsInProcessRun(dir.File("run.vrec"), scenario, {"--mission-time", "5"}));
 }
 
+// The mixed team in one set: placed sensors measuring the intruder, two UAVs buying fuel at
+// priced depots, a marsupial pair flying its paths. The recording is the one process's.
+TEST(MixedTeamOverDds, EveryAgentKindInOneSetRecordsWhatOneProcessWould) {
+  const std::string scenario = "sim/scenarios/mixed-team.json";
+  test::ScratchDir dir("dds-mixed");
+  const auto r = Launch(dir, 183, "central", "60", scenario);
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err << SetLogs(dir);
+  EXPECT_NE(r.out.find("I_f reached"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("sensing (fused"), std::string::npos) << r.out;
+  EXPECT_TRUE(EqualsInProcessRun(dir.File("run.vrec"), scenario, {"--mission-time", "60"}));
+}
+
 TEST(ProcessSetStop, SigintStopsEveryProcessAndClosesTheRecording) {
   test::ScratchDir dir("dds-sigint");
   const auto shm_before = ShmEntries();

@@ -67,6 +67,37 @@ TEST(SensingMission, ItsRatesAgreeWithTheStudysWalkAndTheClassifierOnTheSamePlac
   EXPECT_LT(std::abs(z_md), 3.5) << missed << "/" << present << " vs " << placed.walk;
 }
 
+TEST(SensingMission, ThePlannersClassificationIsTheOneTheRunIsScoredBy) {
+  test::ScratchDir dir("sensing-planner");
+  const auto placed = test::PlaceSensingExample(dir, 0);
+  ASSERT_FALSE(placed.scenario.empty()) << placed.walk;
+  auto spec = convert::LoadMissionSpec(placed.scenario);
+  spec.runtime.mission_time = 4000;
+  test::MemorySink sink;
+  ASSERT_EQ(sim::RunInProcess(spec, &sink, nullptr).end_reason, "completed");
+  // The planner's coordinator, fed the reports as the planner gets them.
+  sim::SensingCoordinator planner(spec);
+  sim::MetricsAccumulator acc(spec);
+  for (const auto& e : sink.samples) {
+    acc.Add(e);
+    if (const auto* r = std::get_if<sim::SensorReport>(&e.payload)) {
+      sim::Knowledge k;
+      k.spec = &spec;
+      k.reports = {*r};
+      planner.Observe(k);
+    }
+  }
+  std::uint64_t readings = 0, said_present = 0;
+  for (const auto& [id, est] : planner.estimates())
+    readings += est.readings, said_present += est.detections;
+  std::uint64_t scored = 0, scored_present = 0;
+  for (const auto& s : acc.Result().sensing)
+    scored += s.absent + s.present, scored_present += s.false_alarms + s.detections;
+  EXPECT_GT(readings, 500u);
+  EXPECT_EQ(readings, scored);
+  EXPECT_EQ(said_present, scored_present);
+}
+
 TEST(SensingMission, TheReadingsOfAnEpochDoNotDependOnWhoDrawsThem) {
   sim::SensingConfig c;
   const sim::SensingSite site{3, {10.0, 20.0}, 0.2};
