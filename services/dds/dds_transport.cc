@@ -10,7 +10,6 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <mutex>
 #include <stdexcept>
@@ -188,8 +187,15 @@ class SampleListener : public fdds::DataReaderListener {
       impl_->Problem(std::string("liveliness lost on a ") + sim::TopicName(topic_) + " writer of " +
                      OriginOf(s.last_publication_handle));
   }
+  void on_requested_incompatible_qos(fdds::DataReader*,
+                                     const fdds::RequestedIncompatibleQosStatus& s) override {
+    spdlog::debug("{} reader: incompatible QoS policy {}", sim::TopicName(topic_),
+                  static_cast<int>(s.last_policy_id));
+  }
   void on_subscription_matched(fdds::DataReader*,
                                const fdds::SubscriptionMatchedStatus& s) override {
+    spdlog::debug("{} reader matched {} ({:+d})", sim::TopicName(topic_),
+                  OriginOf(s.last_publication_handle), s.current_count_change);
     impl_->matched_writers[static_cast<int>(topic_)].store(s.current_count);
     impl_->CountMatch(&Received::matched_writers, topic_, OriginOf(s.last_publication_handle),
                       s.current_count_change);
@@ -208,6 +214,8 @@ class MatchCountListener : public fdds::DataWriterListener {
  public:
   MatchCountListener(DdsTransport::Impl* impl, sim::Topic topic) : impl_(impl), topic_(topic) {}
   void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& s) override {
+    spdlog::debug("{} writer matched {} ({:+d})", sim::TopicName(topic_),
+                  OriginOf(s.last_subscription_handle), s.current_count_change);
     impl_->matched_readers[static_cast<int>(topic_)].store(s.current_count);
     impl_->CountMatch(&Received::matched_readers, topic_, OriginOf(s.last_subscription_handle),
                       s.current_count_change);
@@ -237,8 +245,23 @@ class ConfigListener : public fdds::DataReaderListener {
     }
   }
 
+  void on_subscription_matched(fdds::DataReader*,
+                               const fdds::SubscriptionMatchedStatus& s) override {
+    spdlog::debug("MissionConfig reader matched {} ({:+d})", OriginOf(s.last_publication_handle),
+                  s.current_count_change);
+  }
+
  private:
   DdsTransport::Impl* impl_;
+};
+
+// Logs (debug) which readers the world's MissionConfig writer matched.
+class ConfigWriterListener : public fdds::DataWriterListener {
+ public:
+  void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus& s) override {
+    spdlog::debug("MissionConfig writer matched {} ({:+d})", OriginOf(s.last_subscription_handle),
+                  s.current_count_change);
+  }
 };
 
 class ControlListener : public fdds::DataReaderListener {
@@ -323,6 +346,12 @@ static_assert(PolicyKinds::kVolatile == fdds::VOLATILE_DURABILITY_QOS &&
               PolicyKinds::kTransient == fdds::TRANSIENT_DURABILITY_QOS);
 static_assert(PolicyKinds::kXcdr1 == fdds::XCDR_DATA_REPRESENTATION);
 
+// A remote endpoint's discovery status (WriterDiscoveryInfo / ReaderDiscoveryInfo, same order).
+const char* DiscoveryWord(int status) {
+  static const char* const words[] = {"discovered", "changed", "removed"};
+  return status >= 0 && status < 3 ? words[status] : "?";
+}
+
 // Participants that leave (a clean exit) or whose lease expires (killed, or paused for longer than
 // the lease): the world drops the member it admitted with that identity, members lose their world.
 class ParticipantListener : public fdds::DomainParticipantListener {
@@ -383,6 +412,9 @@ class ParticipantListener : public fdds::DomainParticipantListener {
                               eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
     using S = eprosima::fastrtps::rtps::WriterDiscoveryInfo;
     const auto& names = info.info.m_qos.m_partition.names();
+    spdlog::debug("writer {} of {} in '{}': {}", GuidText(info.info.guid()),
+                  info.info.topicName().to_string(), names.empty() ? "" : names.front(),
+                  DiscoveryWord(static_cast<int>(info.status)));
     {
       std::lock_guard<std::mutex> lock(impl_->mu);
       const std::string key = GuidText(info.info.guid());
@@ -406,6 +438,8 @@ class ParticipantListener : public fdds::DomainParticipantListener {
                                eprosima::fastrtps::rtps::ReaderDiscoveryInfo&& info) override {
     using S = eprosima::fastrtps::rtps::ReaderDiscoveryInfo;
     const int t = TopicIndexOf(info.info.topicName().to_string());
+    spdlog::debug("reader {} of {}: {}", GuidText(info.info.guid()),
+                  info.info.topicName().to_string(), DiscoveryWord(static_cast<int>(info.status)));
     if (t < 0) return;
     std::lock_guard<std::mutex> lock(impl_->mu);
     const std::string key = GuidText(info.info.guid());
@@ -629,8 +663,9 @@ void DdsTransport::SubscribeConfig() {
 }
 
 void DdsTransport::PublishConfig(const RunConfig& config, const sim::MissionSpec& spec) {
-  impl_->config_writer =
-      impl_->publisher->create_datawriter_with_profile(impl_->config_topic, "vigil_config_writer");
+  impl_->writer_listeners.push_back(std::make_unique<ConfigWriterListener>());
+  impl_->config_writer = impl_->publisher->create_datawriter_with_profile(
+      impl_->config_topic, "vigil_config_writer", impl_->writer_listeners.back().get());
   if (impl_->config_writer == nullptr)
     throw std::runtime_error("profile lacks 'vigil_config_writer'");
   auto d = ConfigToIdl(config, spec);
