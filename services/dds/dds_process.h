@@ -37,6 +37,11 @@ struct ProcessOptions {
   std::string run_id;  ///< the run to take part in (vigil launch passes it); empty: the first seen
   double lease = 0.0;  ///< participant lease in seconds (0: the profile's)
   int participant_id = -1;  ///< DDS participant id (its ports); -1: the first free one
+  /// After a run that ended well, exit without deleting the participant (so without telling
+  /// the others it left); vigil launch asks for it in big sets of simple discovery, where Fast
+  /// DDS 2.9.1 aborts a process on PDP.cpp:1140 when many participants leave at once
+  /// (docs/runtime.md, "Teardown").
+  bool leave_silently = false;
   /// A secure set's security directory (vigil security init); empty: plain DDS. The process
   /// checks its files (exit 2 naming the file and the reason) and joins with DDS Security.
   std::string security_dir;

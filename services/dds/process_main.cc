@@ -17,6 +17,7 @@ void Usage(sim::Role role) {
   std::cerr << "usage: vigil-" << sim::RoleName(role)
             << " [--domain N] [--profile FILE] [--discovery-timeout S] [--run-id ID] [--lease S]"
                " [--participant-id N] [--log-level LEVEL] [--security DIR] [--peers ADDR,...]"
+               " [--leave-silently 1]"
                " [--external NAME]";
   switch (role) {
     case sim::Role::kWorld:
@@ -110,6 +111,8 @@ int ProcessMain(int argc, char** argv, sim::Role role) {
       o.external.push_back(v);
     else if (flag == "--participant-id")
       ok = Number(v, &x) && x >= 0 && x < 64, o.participant_id = static_cast<int>(x);
+    else if (flag == "--leave-silently")
+      o.leave_silently = v == "1" || v == "true";
     else if (flag == "--lease")
       ok = Number(v, &o.lease) && o.lease >= 0;
     else if (flag == "--fault" && role == sim::Role::kWorld)
@@ -154,6 +157,12 @@ int ProcessMain(int argc, char** argv, sim::Role role) {
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     rc = 1;
+  }
+  if (o.leave_silently && rc == 0 && transport) {
+    // The run's work is written and the final samples were given their time to be acknowledged;
+    // vigil launch removes what the participant leaves in /dev/shm.
+    std::fflush(nullptr);
+    std::_Exit(rc);
   }
   if (!DdsTransport::Leave(std::move(transport), 5.0)) {
     std::fflush(nullptr);

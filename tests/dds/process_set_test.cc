@@ -62,8 +62,7 @@ INSTANTIATE_TEST_SUITE_P(Variants, ProcessSetTest,
 // Above 32 participants on one host a plain set runs its own Discovery Server: a 33-process set
 // (28 stationary agents, one per process, and the shipped team's two UAVs) starts, and records
 // what one process records.
-TEST(BigSet, AboveThirtyTwoParticipantsItRunsItsOwnDiscoveryServerAndRecordsTheInProcessRun) {
-  test::ScratchDir dir("dds-big");
+std::string BigSetScenario(const test::ScratchDir& dir) {
   auto sc = nlohmann::json::parse(test::ReadTextFile(test::SourcePath(kScenario)));
   sc["stationary"] = nlohmann::json::array();
   for (int i = 0; i < 28; ++i)
@@ -74,6 +73,12 @@ TEST(BigSet, AboveThirtyTwoParticipantsItRunsItsOwnDiscoveryServerAndRecordsTheI
   sc["runtime"]["sensors_per_process"] = 1;  // the launcher would pack them otherwise
   const std::string scenario = dir.File("big.json");
   test::WriteTextFile(scenario, sc.dump(1));
+  return scenario;
+}
+
+TEST(BigSet, AboveThirtyTwoParticipantsItRunsItsOwnDiscoveryServerAndRecordsTheInProcessRun) {
+  test::ScratchDir dir("dds-big");
+  const std::string scenario = BigSetScenario(dir);
   const auto r = Launch(dir, 161, "central", "5", scenario);
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err << SetLogs(dir);
   EXPECT_NE(r.err.find("the set's own"), std::string::npos) << r.err;
@@ -81,6 +86,33 @@ TEST(BigSet, AboveThirtyTwoParticipantsItRunsItsOwnDiscoveryServerAndRecordsTheI
             std::string::npos);
   const auto manifest = nlohmann::json::parse(test::ReadTextFile(dir.File("manifest.json")));
   EXPECT_EQ(manifest["processes"].size(), 33u);
+  EXPECT_TRUE(EqualsInProcessRun(dir.File("run.vrec"), scenario,
+                                 {"--variant", "central", "--mission-time", "5"}));
+}
+
+// The same set with simple discovery (--peers, what a secure set uses): its processes leave
+// without announcing it (Fast DDS 2.9.1 aborted processes of a 51-process set on PDP.cpp:1140
+// when all left at once), and the launcher removes what they leave in /dev/shm.
+std::set<std::string> ShmEntries() {
+  std::set<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator("/dev/shm"))
+    names.insert(e.path().filename().string());
+  return names;
+}
+
+TEST(BigSet, WithSimpleDiscoveryItsProcessesLeaveSilentlyAndNothingIsLeftInSharedMemory) {
+  test::ScratchDir dir("dds-big-peers");
+  const std::string scenario = BigSetScenario(dir);
+  const auto before = ShmEntries();
+  const auto r = Launch(dir, 184, "central", "5", scenario, {"--peers", "127.0.0.1"});
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err << SetLogs(dir);
+  EXPECT_EQ(r.err.find("signal"), std::string::npos) << r.err;
+  const auto manifest = nlohmann::json::parse(test::ReadTextFile(dir.File("manifest.json")));
+  ASSERT_EQ(manifest["processes"].size(), 33u);
+  for (const auto& p : manifest["processes"])
+    EXPECT_NE(p["command"].get<std::string>().find("--leave-silently 1"), std::string::npos)
+        << p["command"];
+  for (const auto& n : ShmEntries()) EXPECT_TRUE(before.count(n)) << "left in /dev/shm: " << n;
   EXPECT_TRUE(EqualsInProcessRun(dir.File("run.vrec"), scenario,
                                  {"--variant", "central", "--mission-time", "5"}));
 }

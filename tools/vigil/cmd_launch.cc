@@ -168,6 +168,11 @@ int Launch(const std::vector<std::string>& args) {
   }
   // A pause shorter than the step timeout is survived: nobody may drop a silent process sooner.
   const std::string lease = PrintNumber(spec.runtime.step_timeout + 2);
+  // Fast DDS 2.9.1 with simple discovery aborts a process of a big set (PDP.cpp:1140) when many
+  // participants leave at once: such a set's processes leave without saying so, and this
+  // launcher removes what they leave in /dev/shm (docs/runtime.md, "Teardown").
+  const bool leave_silently =
+      discovery_server.empty() && sim::PlanProcesses(spec).size() + 2 > kOwnDiscoveryServerAbove;
 
   std::vector<LaunchChild> children;
   std::set<std::string> late;  // absent until a "start" fault
@@ -195,6 +200,7 @@ int Launch(const std::vector<std::string>& args) {
     if (world_here) c.argv.insert(c.argv.end(), {"--run-id", run_id});
     if (security.enabled) c.argv.insert(c.argv.end(), {"--security", security.dir});
     if (!peers.empty()) c.argv.insert(c.argv.end(), {"--peers", peers_text});
+    if (leave_silently) c.argv.insert(c.argv.end(), {"--leave-silently", "1"});
     if (!external.empty()) c.argv.insert(c.argv.end(), {"--external", external});
     std::string ids;
     for (auto id : proc.ids) ids += (ids.empty() ? "" : ",") + std::to_string(id);
