@@ -49,8 +49,10 @@ sim::Envelope FromIdl(const vigil_idl::PursuitBelief& m);
 /// 4: topic 8, vigil/PursuitBelief, so Clock.expected and StepDone.published have 9 counts;
 /// 5: the join handshake, Control events "joining", "matched" and "awaited", and the members'
 /// topic vigil/ControlReply; 6: priced depots: AgentState.fuel_bought, AgentCommand.fuel_target,
-/// MissionConfig.depots, depot nodes 1000000 + id and MissionEvent kind 8, "purchase").
-inline constexpr std::uint32_t kProtocolVersion = 6;
+/// MissionConfig.depots, depot nodes 1000000 + id and MissionEvent kind 8, "purchase"); 7: the
+/// logger no longer reads vigil/StepDone (the world is its only reader, so a member's StepDone
+/// writer matches one reader).
+inline constexpr std::uint32_t kProtocolVersion = 7;
 
 /// The run's configuration as the world announces it (MissionConfig topic).
 struct RunConfig {

@@ -34,21 +34,25 @@ TEST(CycloneAgent, FliesAgent2OfACentralSetAndTheRecordingEqualsTheInProcessRun)
   ASSERT_TRUE(rec.has_end);
   EXPECT_EQ(rec.end.reason(), "completed");
   // agent/2 spoke at every step the recording holds (every Clock but the final one): one
-  // AgentState and one StepDone stamped with it.
-  std::map<std::uint64_t, int> states, dones;
+  // AgentState stamped with it, and the next Clock counts a StepDone of every member (agent/2's
+  // among them: the world never dropped it).
+  std::map<std::uint64_t, int> states;
   std::set<std::uint64_t> steps;
   for (const auto& r : rec.records) {
-    if (r.has_clock() && !r.clock().final()) steps.insert(r.clock().step());
+    if (r.has_clock()) {
+      if (!r.clock().final()) steps.insert(r.clock().step());
+      for (const auto& d : r.clock().dropped()) EXPECT_NE(d, "agent/2") << r.clock().step();
+      if (r.clock().step() > 0) {
+        EXPECT_EQ(r.clock().expected(1), 10u) << "StepDones of step " << r.clock().step() - 1;
+      }
+    }
     if (r.source() != "agent/2") continue;
     if (r.has_agent_state() && r.agent_state().agent() == 2) ++states[r.step()];
-    if (r.has_step_done() && r.step_done().participant() == "agent/2") ++dones[r.step()];
   }
   ASSERT_EQ(steps.size(), 301u);  // 30 s at dt 0.1: steps 0..300
   EXPECT_EQ(states.size(), steps.size());
-  for (const std::uint64_t k : steps) {
+  for (const std::uint64_t k : steps)
     EXPECT_EQ(states[k], 1) << "AgentStates of agent/2 stamped " << k;
-    EXPECT_EQ(dones[k], 1) << "StepDones of agent/2 stamped " << k;
-  }
   // The same samples as one process flying the whole mission (wall-clock stamps aside).
   EXPECT_TRUE(test::EqualsInProcessRun(dir.File("run.vrec"), test::kScenario,
                                        {"--variant", "central", "--mission-time", "30"}));

@@ -74,20 +74,24 @@ TEST(LockStep, ClockAnnouncesTheSamplesOfThePreviousStepAndEveryoneReportsDone) 
   sim::RunInProcess(spec, &sink, nullptr);
   std::map<std::uint64_t, sim::TopicCounts> counted;
   std::map<std::uint64_t, sim::Clock> clocks;
-  std::map<std::uint64_t, std::set<std::string>> done;
   for (const auto& e : sink.samples) {
+    EXPECT_FALSE(std::holds_alternative<sim::StepDone>(e.payload))
+        << "the logger records no StepDone (protocol 7)";
     ++counted[e.step][static_cast<int>(e.topic())];
     if (const auto* c = std::get_if<sim::Clock>(&e.payload)) clocks[e.step] = *c;
-    if (const auto* d = std::get_if<sim::StepDone>(&e.payload)) done[e.step].insert(d->participant);
   }
   const auto plan = sim::PlanProcesses(spec);
   ASSERT_EQ(clocks.size(), spec.Steps() + 1);
+  const auto done = static_cast<int>(sim::Topic::kStepDone);
   for (const auto& [step, clock] : clocks) {
-    if (step > 0) {
-      EXPECT_EQ(clock.expected, counted[step - 1]) << "step " << step;
-    }
-    EXPECT_EQ(done[step].size(), plan.size() - 1)
-        << "every participant but the world, step " << step;
+    if (step == 0) continue;
+    // Every recorded sample of the step before is announced, and one StepDone of every
+    // participant but the world.
+    auto recorded = counted[step - 1];
+    recorded[done] = clock.expected[done];
+    EXPECT_EQ(clock.expected, recorded) << "step " << step;
+    EXPECT_EQ(clock.expected[done], plan.size() - 1)
+        << "every participant but the world, step " << step - 1;
   }
 }
 

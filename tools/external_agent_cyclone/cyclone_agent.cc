@@ -30,7 +30,7 @@ volatile std::sig_atomic_t g_stop = 0;
 void Stop(int) { g_stop = 1; }
 
 // 5 added the join handshake on vigil/Control, which external participants are not asked to answer.
-constexpr std::uint32_t kProtocol = 6;
+constexpr std::uint32_t kProtocol = 7;
 constexpr std::int32_t kDepotNodes = 1000000;  // a priced depot is node 1000000 + its id
 constexpr std::uint64_t kReadyStep = ~std::uint64_t{0};
 constexpr int kTopicCount = 9;  // Clock=0, StepDone=1, AgentState=2, AgentCommand=3, SensorQuery=4
@@ -304,11 +304,11 @@ class Agent {
     for (dds_entity_t e : {state_, query_, done_})
       dds_set_status_mask(e, DDS_PUBLICATION_MATCHED_STATUS | DDS_OFFERED_INCOMPATIBLE_QOS_STATUS);
     // Readers of AgentState: world, planner, logger; of SensorQuery: the sensors and the logger; of
-    // StepDone: world and logger. Writers of Clock: the world; of AgentCommand: the planner.
+    // StepDone: the world (protocol 7). Writers of Clock: the world; of AgentCommand: the planner.
     const std::vector<Endpoint> ends = {
         {"AgentState readers", state_, true, 3},
         {"SensorQuery readers", query_, true, in_.run.sensor_processes + 1},
-        {"StepDone readers", done_, true, 2},
+        {"StepDone readers", done_, true, 1},
         {"Clock writers", clock_, false, 1},
         {"AgentCommand writers", command_, false, 1}};
     const auto all = [&] {

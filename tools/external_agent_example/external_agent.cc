@@ -60,7 +60,7 @@ enum {
   kTopics = 9  // protocol 4: Clock, StepDone, ..., MissionEvent, PursuitBelief
 };
 // 5 added the join handshake on vigil/Control, which external participants are not asked to answer.
-const std::uint32_t kProtocol = 6;
+const std::uint32_t kProtocol = 7;
 
 // What the readers received, guarded by one mutex.
 struct Inbox {
@@ -314,14 +314,14 @@ int main(int argc, char** argv) {
     DataWriter* w_query = pub->create_datawriter_with_profile(t_query, "vigil_writer");
     DataWriter* w_done = pub->create_datawriter_with_profile(t_done, "vigil_writer");
     // Matching: world + planner + logger read AgentState (decentralized: world, logger and the
-    // other agents); sensors + logger read SensorQuery.
+    // other agents); sensors + logger read SensorQuery; the world alone reads StepDone.
     // Polled without the inbox lock: Fast DDS calls our listeners (which take that lock) with its
     // own locks held, so calling a status getter under the inbox lock can deadlock.
     // Matched so far against what is needed, one entry per endpoint.
     const auto matching = [&] {
       std::vector<std::pair<int, int>> v{{Matched(w_state), decentralized ? agents + 1 : 3},
                                          {Matched(w_query), sensors + 1},
-                                         {Matched(w_done), 2},
+                                         {Matched(w_done), 1},
                                          {Matched(r_clock), 1}};
       if (r_cmd != nullptr) v.emplace_back(Matched(r_cmd), 1);
       for (const auto& [r, need] : r_team) v.emplace_back(Matched(r), need);
