@@ -528,17 +528,34 @@ int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const Proce
   std::set<std::string> present{self, "world"};
   if (!o.join)
     for (const auto& p : plan) present.insert(p.name);
+  // A world that gave up waiting for the set leaves: then this wait is over too, and what is
+  // still unmatched is told without the world's endpoints (they went with it).
+  std::string world_left;
+  std::set<std::string> others = present;
+  others.erase("world");
   if (!tr->Wait(
           [&](Received& rx) {
+            if (const auto g = rx.gone.find(world_origin); g != rx.gone.end()) {
+              world_left = g->second;
+              return true;
+            }
             return UnmatchedEndpoints(*tr, rx, self, expected, present).empty();
           },
-          o.resume ? 2.0 : o.discovery_timeout, &g_stop)) {
+          o.resume ? 2.0 : o.discovery_timeout, &g_stop) ||
+      !world_left.empty()) {
     if (g_stop) return 130;
     std::string unmatched, incompatible;
     tr->With([&](Received& rx) {
-      unmatched = UnmatchedEndpoints(*tr, rx, self, expected, present);
+      unmatched =
+          UnmatchedEndpoints(*tr, rx, self, expected, world_left.empty() ? present : others);
       incompatible = tr->Incompatible(rx);
     });
+    if (!world_left.empty())
+      return Fail("the world left (" + world_left +
+                      ") before this process's endpoints matched: it gave up on the set (its log "
+                      "names who was missing); unmatched here besides the world:" +
+                      (unmatched.empty() ? " none" : unmatched),
+                  1);
     if (!o.resume)
       return Fail("endpoints did not match within " + PrintNumber(o.discovery_timeout) +
                       " s:" + unmatched +

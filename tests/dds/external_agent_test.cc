@@ -272,6 +272,18 @@ TEST(ForeignParticipant, AQosOrTypeNameThatDiffersIsNamedInTheStartUpFailure) {
   EXPECT_NE(all.find("agent/2's reader of vigil/Clock: type 'Clock', not 'vigil_idl::Clock'"),
             std::string::npos)
       << all;
+  // The members that waited for agent/2 say that the world gave up, and who is unmatched besides
+  // it (not the world's own endpoints, which left with it). At least one: the launcher stops the
+  // others once the world has exited, and a member it stops first says nothing.
+  int told = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir.File("run/logs"))) {
+    const std::string log = test::ReadTextFile(e.path().string());
+    if (log.find("the world left") == std::string::npos) continue;
+    ++told;
+    EXPECT_NE(log.find("of agent/2 not matched"), std::string::npos) << log;
+    EXPECT_EQ(log.find("of world not matched"), std::string::npos) << log;
+  }
+  EXPECT_GE(told, 1) << all;
 }
 
 INSTANTIATE_TEST_SUITE_P(Sets, ExternalAgent, ::testing::Values(false, true),
