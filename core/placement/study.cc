@@ -16,7 +16,7 @@ double PositiveUniform(Rng& rng, double hi) { return hi * (1.0 - Uniform01(rng))
 /// Counter-based uniform in [0, 1) for (key, step, location): the walks of the three
 /// configurations share these numbers (common random numbers), so two configurations that
 /// cover a location with the same combined sensor classify every passage there identically.
-/// `inner` is StepLocationHash(step, loc), which does not depend on the key.
+/// `inner` is StepLocationHashes(..., loc)[step], which does not depend on the key.
 double SharedUniform(std::uint64_t key, std::uint64_t inner) {
   return static_cast<double>(Mix64(key ^ inner) >> 11) * 0x1.0p-53;
 }
