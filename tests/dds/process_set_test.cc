@@ -132,9 +132,18 @@ TEST(PursuitOverDds, TheProcessSetFliesThePursuitMissionAsOneProcessWould) {
   const auto spec = runsum::SpecOfRecording(rec, dir.File("run.vrec"));
   const auto m = runsum::MetricsOfRecording(rec, spec);
   EXPECT_GT(m.intruders, 0u);
-  std::set<std::string> sources;
-  for (const auto& x : rec.records) sources.insert(x.source());
-  EXPECT_EQ(sources.count("sensor/9"), 1u);
+  // sensor/9 is a process of the set, and every step counts a StepDone of every member (the
+  // recording holds no StepDones since protocol 7: the next Clock counts them).
+  const auto manifest = nlohmann::json::parse(test::ReadTextFile(dir.File("manifest.json")));
+  std::set<std::string> names;
+  for (const auto& p : manifest["processes"]) names.insert(p["name"].get<std::string>());
+  EXPECT_EQ(names.count("sensor/9"), 1u);
+  for (const auto& x : rec.records) {
+    if (!x.has_clock() || x.clock().step() == 0) continue;
+    EXPECT_EQ(x.clock().expected(static_cast<int>(sim::Topic::kStepDone)), names.size() - 1)
+        << "StepDones of step " << x.clock().step() - 1;
+    EXPECT_TRUE(x.clock().dropped().empty()) << x.clock().step();
+  }
   EXPECT_TRUE(EqualsInProcessRun(dir.File("run.vrec"), scenario, {"--mission-time", "10"}));
 }
 
