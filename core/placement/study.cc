@@ -16,21 +16,8 @@ double PositiveUniform(Rng& rng, double hi) { return hi * (1.0 - Uniform01(rng))
 /// Counter-based uniform in [0, 1) for (key, step, location): the walks of the three
 /// configurations share these numbers (common random numbers), so two configurations that
 /// cover a location with the same combined sensor classify every passage there identically.
-/// `inner` is StepLocationHashes(..., loc)[step], which does not depend on the key.
-double SharedUniform(std::uint64_t key, std::uint64_t inner) {
-  return static_cast<double>(Mix64(key ^ inner) >> 11) * 0x1.0p-53;
-}
-
-/// The key-independent half of SharedUniform for steps [0, steps) of location `loc`, kept per
-/// thread across runs (every run of a study walks the same steps over the same locations).
-const std::uint64_t* StepLocationHashes(std::size_t steps, int loc) {
-  thread_local std::vector<std::vector<std::uint64_t>> cache;
-  const auto l = static_cast<std::size_t>(loc);
-  if (cache.size() <= l) cache.resize(l + 1);
-  auto& row = cache[l];
-  for (std::size_t s = row.size(); s < steps; ++s)
-    row.push_back(Mix64((static_cast<std::uint64_t>(s) << 16) ^ static_cast<std::uint64_t>(loc)));
-  return row.data();
+double SharedUniform(std::uint64_t key, std::uint64_t step, std::uint64_t loc) {
+  return static_cast<double>(Mix64(key ^ Mix64((step << 16) ^ loc)) >> 11) * 0x1.0p-53;
 }
 
 bool Equal(double a, double b) {
@@ -40,7 +27,6 @@ bool Equal(double a, double b) {
 struct Sensor {
   int loc;
   double miss, false_alarm, deadline;
-  const std::uint64_t* hashes;  ///< StepLocationHashes of loc
 };
 
 WalkMetrics Walk(const PlacementEvaluator& ev, const std::vector<int>& placement,
@@ -50,15 +36,14 @@ WalkMetrics Walk(const PlacementEvaluator& ev, const std::vector<int>& placement
   std::vector<Sensor> sensors;
   for (const auto& [loc, mask] : ev.Covered(placement)) {
     const ErrorRates e = ev.Errors(loc, mask);
-    sensors.push_back({loc, e.miss, e.false_alarm, recurrence[static_cast<std::size_t>(loc)],
-                       StepLocationHashes(edge_loc.size(), loc)});
+    sensors.push_back({loc, e.miss, e.false_alarm, recurrence[static_cast<std::size_t>(loc)]});
   }
   std::uint64_t absent = 0, alarms = 0, passages = 0, misses = 0, detections = 0;
   double age = 0.0;
   for (std::size_t s = 0; s < edge_loc.size(); ++s) {
     const int node = path[s], edge = edge_loc[s];
     for (const Sensor& q : sensors) {
-      const double u = SharedUniform(key, q.hashes[s]);
+      const double u = SharedUniform(key, s, static_cast<std::uint64_t>(q.loc));
       if (q.loc == node || q.loc == edge) {
         ++passages;
         if (u < q.miss) {
