@@ -29,6 +29,18 @@ bool WaitForFrames(const std::string& url, int seconds) {
   return false;
 }
 
+// Waits until the page's frame is of step 2 or later: the set runs (the viewer serves frames from
+// its MissionConfig on, before the members have matched and the world has sent Clock 0).
+bool WaitForSteps(const std::string& url, int seconds) {
+  for (int i = 0; i < seconds * 5; ++i) {
+    if (RunShell("curl -sf '" + url + "frame.json' | grep -qE '\"step\":([2-9]|[1-9][0-9]+)'")
+            .exit_code == 0)
+      return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
+  return false;
+}
+
 std::string ScreenshotPath(const std::string& name) {
   const std::string dir = std::string(VIGIL_BINARY_DIR) + "/view-screenshots";
   std::filesystem::create_directories(dir);
@@ -54,6 +66,7 @@ TEST_P(ViewLive, ABrowserSeesEveryAgentAndTheStepAdvance) {
   const int sh = LaunchInBackground(dir, c.domain, "60",
                                     " --rate 15 --view " + std::to_string(port), c.scenario);
   ASSERT_TRUE(WaitForFrames(url, 90)) << ReadTextFile(dir.File("launch.err"));
+  ASSERT_TRUE(WaitForSteps(url, 90)) << ReadTextFile(dir.File("launch.err"));
   const auto first = PageDom(url, 1500);
   EXPECT_EQ(Count(first, "class=\"agent\""), c.agents) << first.substr(0, 2000);
   EXPECT_EQ(Count(first, "class=\"node stationary "), c.stationary);
