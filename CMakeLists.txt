@@ -16,7 +16,12 @@ endif()
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
-  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+  # Paths under the source root are hashed relative to it, and the compile folder is left out of
+  # the hash, so a second clone of the same tree (CI's, a worktree) reuses the first one's objects
+  # instead of compiling everything again. Defines that hold an absolute path (VIGIL_SOURCE_DIR)
+  # still differ, and so still miss, as they must.
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CMAKE_COMMAND}" -E env "CCACHE_BASEDIR=${CMAKE_SOURCE_DIR}"
+                                  CCACHE_NOHASHDIR=true "${CCACHE_PROGRAM}")
 endif()
 
 option(VIGIL_BUILD_TESTS "Build the test suite" ON)

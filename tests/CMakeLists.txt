@@ -57,7 +57,9 @@ set_tests_properties(clang_tidy PROPERTIES PROCESSORS 2 TIMEOUT 1200)
 file(GLOB VIGIL_TEST_SUPPORT_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/support/*.cc")
 add_library(vigil_test_support STATIC ${VIGIL_TEST_SUPPORT_SOURCES})
 target_link_libraries(vigil_test_support PUBLIC vigil_tools_common GTest::gtest)
-target_compile_definitions(vigil_test_support PUBLIC
+# PRIVATE: the tree's absolute paths are compiled into test_support.cc alone (SourcePath,
+# BinaryDir, VigilCli), so every other test object is the same in any clone and ccache reuses it.
+target_compile_definitions(vigil_test_support PRIVATE
   VIGIL_SOURCE_DIR="${VIGIL_SOURCE_ROOT}"
   VIGIL_BINARY_DIR="${CMAKE_BINARY_DIR}"
   VIGIL_CLI="$<TARGET_FILE:vigil>")
@@ -89,9 +91,12 @@ foreach(dir ${_areas})
   add_dependencies(${exe} vigil)
   vigil_warnings(${exe})
   if(area STREQUAL "dds")
-    # Process sets start 11 processes each: run them one at a time so that two sets never fight
-    # for the 2 cores during discovery (a set that started next to two others once took > 60 s).
-    gtest_discover_tests(${exe} PROPERTIES LABELS ${area} RUN_SERIAL TRUE DISCOVERY_TIMEOUT 60)
+    # Process sets start 11 processes each: run them one at a time so that two of these sets
+    # never fight for the 2 cores during discovery (a set that started next to two others once
+    # took > 60 s). A lock, not RUN_SERIAL: the set's processes mostly wait on each other, so the
+    # other slot runs a unit test beside it (all but clang_tidy: 293 -> 233 s, one run each).
+    gtest_discover_tests(${exe} PROPERTIES LABELS ${area} RESOURCE_LOCK vigil_dds_set
+                                           DISCOVERY_TIMEOUT 60)
   else()
     gtest_discover_tests(${exe} PROPERTIES LABELS ${area} DISCOVERY_TIMEOUT 60)
   endif()
@@ -118,8 +123,9 @@ if(TARGET vigil_dds AND TARGET vigil_test_dds)
                                                     nlohmann_json::nlohmann_json)
   vigil_warnings(vigil_test_intruder)
   add_dependencies(vigil_test_dds vigil_test_intruder)
-  target_compile_definitions(vigil_test_dds
-                             PRIVATE VIGIL_INTRUDER="$<TARGET_FILE:vigil_test_intruder>")
+  # Tests run it as BinaryDir() + "/tests/vigil_test_intruder".
+  set_target_properties(vigil_test_intruder PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                                                       "${CMAKE_BINARY_DIR}/tests")
 endif()
 
 if(VIGIL_BUILD_BENCHMARKS)
@@ -169,6 +175,7 @@ endforeach()
 # installed) for tests/dds/cyclone_agent_test.cc; without it that test is skipped.
 if(TARGET vigil_cyclone_agent AND TARGET vigil_test_dds)
   add_dependencies(vigil_test_dds vigil_cyclone_agent)
-  target_compile_definitions(vigil_test_dds
-                             PRIVATE VIGIL_CYCLONE_AGENT="$<TARGET_FILE:vigil_cyclone_agent>")
+  # Tests run it as BinaryDir() + "/tools/external_agent_cyclone/vigil_cyclone_agent" (its
+  # folder's default output); the define carries no path, so the objects match across clones.
+  target_compile_definitions(vigil_test_dds PRIVATE VIGIL_CYCLONE_AGENT=1)
 endif()

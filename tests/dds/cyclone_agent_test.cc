@@ -24,8 +24,9 @@ TEST(CycloneAgent, FliesAgent2OfACentralSetAndTheRecordingEqualsTheInProcessRun)
   const int launcher =
       test::LaunchInBackground(dir, kDomain, "30", " --variant central --external agent/2");
   // Bounds above launch's own (--discovery-timeout 90): a loaded machine is slow, never stuck.
-  const auto agent = test::RunShell(std::string(VIGIL_CYCLONE_AGENT) + " --id 2 --domain " +
-                                    std::to_string(kDomain) + " --timeout 120");
+  const auto agent =
+      test::RunShell((test::BinaryDir() + "/tools/external_agent_cyclone/vigil_cyclone_agent") +
+                     " --id 2 --domain " + std::to_string(kDomain) + " --timeout 120");
   ASSERT_EQ(test::WaitExit(launcher, 180), 0) << "vigil launch did not finish";
   EXPECT_EQ(agent.exit_code, 0) << agent.err;
   ASSERT_EQ(test::LaunchExitCode(dir), 0) << test::SetLogs(dir);
@@ -67,8 +68,9 @@ io::Recording FlyWithCyclone(const std::string& name, int domain, const std::str
   test::ScratchDir dir(name);
   const int launcher = test::LaunchInBackground(
       dir, domain, mission_time, " --variant central --external agent/" + id, scenario);
-  const auto agent = test::RunShell(std::string(VIGIL_CYCLONE_AGENT) + " --id " + id +
-                                    " --domain " + std::to_string(domain) + " --timeout 120");
+  const auto agent =
+      test::RunShell((test::BinaryDir() + "/tools/external_agent_cyclone/vigil_cyclone_agent") +
+                     " --id " + id + " --domain " + std::to_string(domain) + " --timeout 120");
   EXPECT_EQ(test::WaitExit(launcher, 180), 0) << "vigil launch did not finish";
   EXPECT_EQ(agent.exit_code, 0) << agent.err;
   EXPECT_EQ(test::LaunchExitCode(dir), 0) << test::SetLogs(dir);

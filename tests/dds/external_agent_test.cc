@@ -55,16 +55,14 @@ TEST_P(ExternalAgent, JoinsACentralSetAsAgent2AndVisitsWhereThePlannerSendsIt) {
   // names who never joined) is tried again, as the secure-set tests do (set_support.h).
   for (int attempt = 0; attempt < (secure ? 3 : 1); ++attempt) {
     const auto bg = test::RunShell(
-        "{ " + std::string(VIGIL_CLI) + " launch " + scenario + " --variant central --domain " +
-        domain + " --mission-time 30 --discovery-timeout 90" + security +
-        " --external agent/2 --out " + dir.File("run") + " --profile " + profile + " > " +
-        dir.File("launch.out") + " 2> " + dir.File("launch.err") + "; echo $? > " +
-        dir.File("launch.rc") + "; } & echo $!");
+        "{ " + test::VigilCli() + " launch " + scenario + " --variant central --domain " + domain +
+        " --mission-time 30 --discovery-timeout 90" + security + " --external agent/2 --out " +
+        dir.File("run") + " --profile " + profile + " > " + dir.File("launch.out") + " 2> " +
+        dir.File("launch.err") + "; echo $? > " + dir.File("launch.rc") + "; } & echo $!");
     const int launcher = std::stoi(bg.out);
-    const auto agent =
-        test::RunShell(std::string(VIGIL_BINARY_DIR) +
-                       "/tools/external_agent_example/vigil_external_agent --id 2 --domain " +
-                       domain + " --profile " + profile + agent_security + " --timeout 120");
+    const auto agent = test::RunShell(
+        test::BinaryDir() + "/tools/external_agent_example/vigil_external_agent --id 2 --domain " +
+        domain + " --profile " + profile + agent_security + " --timeout 120");
     for (int i = 0; i < 600 && kill(launcher, 0) == 0; ++i)
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
     ASSERT_NE(kill(launcher, 0), 0) << "vigil launch did not finish";
@@ -124,17 +122,17 @@ TEST_P(ExternalAgentIn, EveryVariantAndMissionTheRecordingEqualsTheInProcessRun)
   for (int attempt = 0; attempt < 2; ++attempt) {
     run = dir.File("run" + std::to_string(attempt));
     const auto bg = test::RunShell(
-        "{ " + std::string(VIGIL_CLI) + " launch " + scenario + " --variant " + c.variant +
-        " --domain " + c.domain + " --mission-time " + c.mission_time +
-        " --insecure --external agent/" + c.agent + " --out " + run + " --profile " + profile +
-        " > " + run + ".out 2> " + run + ".err; echo $? > " + run + ".rc; } & echo $!");
+        "{ " + test::VigilCli() + " launch " + scenario + " --variant " + c.variant + " --domain " +
+        c.domain + " --mission-time " + c.mission_time + " --insecure --external agent/" + c.agent +
+        " --out " + run + " --profile " + profile + " > " + run + ".out 2> " + run +
+        ".err; echo $? > " + run + ".rc; } & echo $!");
     const int launcher = std::stoi(bg.out);
     // The agent joins once the set's processes run, as a user starts it after `vigil launch`.
     for (int i = 0; i < 150 && !std::filesystem::exists(run + "/logs/logger.log"); ++i)
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
     const auto agent = test::RunShell(
-        std::string(VIGIL_BINARY_DIR) + "/tools/external_agent_example/vigil_external_agent --id " +
-        c.agent + " --domain " + c.domain + " --profile " + profile + " --timeout 60");
+        test::BinaryDir() + "/tools/external_agent_example/vigil_external_agent --id " + c.agent +
+        " --domain " + c.domain + " --profile " + profile + " --timeout 60");
     for (int i = 0; i < 600 && kill(launcher, 0) == 0; ++i)
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
     ASSERT_NE(kill(launcher, 0), 0) << "vigil launch did not finish";
@@ -173,7 +171,7 @@ INSTANTIATE_TEST_SUITE_P(
 // (a participant left to static destructors used to end it with a segmentation fault).
 TEST(ExternalAgentAlone, GivesUpAfterItsTimeoutNamingWhatIsMissing) {
   const auto agent = test::RunShell(
-      std::string(VIGIL_BINARY_DIR) +
+      test::BinaryDir() +
       "/tools/external_agent_example/vigil_external_agent --id 2 --domain 148 --timeout 1 "
       "--profile " +
       test::SourcePath("deploy/profiles/vigil.xml"));
@@ -188,13 +186,13 @@ TEST(ExternalAgentFirst, TheLauncherWarnsNamingTheProcessThatHoldsTheDomainsPort
   test::ScratchDir dir("dds-external-first");
   const std::string profile = test::SourcePath("deploy/profiles/vigil.xml");
   const auto agent_bg = test::RunShell(
-      std::string(VIGIL_BINARY_DIR) +
+      test::BinaryDir() +
       "/tools/external_agent_example/vigil_external_agent --id 2 --domain 169 --timeout 6 "
       "--profile " +
       profile + " > /dev/null 2>&1 & echo $!");
   const int agent = std::stoi(agent_bg.out);
   std::this_thread::sleep_for(std::chrono::seconds(1));  // it has joined the domain
-  const auto r = test::RunShell(std::string(VIGIL_CLI) + " launch " +
+  const auto r = test::RunShell(test::VigilCli() + " launch " +
                                 test::SourcePath("sim/scenarios/visitation-team.json") +
                                 " --domain 169 --mission-time 1 --discovery-timeout 3 --insecure"
                                 " --external agent/2 --out " +
@@ -218,7 +216,7 @@ TEST(ForeignParticipant, AQosOrTypeNameThatDiffersIsNamedInTheStartUpFailure) {
   // `vigil launch` maps the domain's shared-memory ports, and the launcher cannot clear what an
   // earlier set left there (shm_cleanup.h, RemoveDomainPorts).
   const auto bg = test::RunShell(
-      "{ " + std::string(VIGIL_CLI) + " launch " +
+      "{ " + test::VigilCli() + " launch " +
       test::SourcePath("sim/scenarios/visitation-team.json") +
       " --variant central --domain 173 --insecure --external agent/2 --discovery-timeout 10"
       " --mission-time 5 --profile " +
@@ -280,8 +278,13 @@ TEST(ForeignParticipant, AQosOrTypeNameThatDiffersIsNamedInTheStartUpFailure) {
     const std::string log = test::ReadTextFile(e.path().string());
     if (log.find("the world left") == std::string::npos) continue;
     ++told;
-    EXPECT_NE(log.find("of agent/2 not matched"), std::string::npos) << log;
-    EXPECT_EQ(log.find("of world not matched"), std::string::npos) << log;
+    // "... unmatched here besides the world: SensorQuery writers of agent/1, agent/2 not matched;
+    // ..." (agent/1 too when it had not matched yet either).
+    const auto at = log.find("unmatched here besides the world:");
+    ASSERT_NE(at, std::string::npos) << log;
+    const std::string unmatched = log.substr(at, log.find('\n', at) - at);
+    EXPECT_NE(unmatched.find("agent/2"), std::string::npos) << log;
+    EXPECT_EQ(unmatched.find("of world"), std::string::npos) << log;
   }
   EXPECT_GE(told, 1) << all;
 }

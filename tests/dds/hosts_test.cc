@@ -49,7 +49,7 @@ std::string LaunchOn(const Hosts& hosts, const ScratchDir& dir, int host, const 
                      int domain, const std::string& discovery) {
   const std::string out = dir.File("h" + std::to_string(host));
   return "( " +
-         hosts.On(host, std::string(VIGIL_CLI) + " launch " + SourcePath(kScenario) + " --domain " +
+         hosts.On(host, test::VigilCli() + " launch " + SourcePath(kScenario) + " --domain " +
                             std::to_string(domain) + " --only " + only + " --mission-time " +
                             kMissionTime + " --discovery-timeout 90" + " --profile " +
                             SourcePath("deploy/profiles/vigil-hosts.xml") + " " + discovery +

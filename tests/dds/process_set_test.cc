@@ -311,9 +311,9 @@ TEST(ProcessSetStart, ABadScenarioIsRefusedNamingTheField) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("stationary[0].deadline"), std::string::npos) << r.err;
   // The world executable refuses it on its own too, with the same field.
-  const auto w = test::RunShell(std::string(VIGIL_BINARY_DIR) +
-                                "/services/bin/vigil-world --domain 126 --profile " + Profile() +
-                                " --scenario " + dir.File("s.json"));
+  const auto w =
+      test::RunShell(test::BinaryDir() + "/services/bin/vigil-world --domain 126 --profile " +
+                     Profile() + " --scenario " + dir.File("s.json"));
   EXPECT_EQ(w.exit_code, 2);
   EXPECT_NE(w.err.find("stationary[0].deadline"), std::string::npos) << w.err;
 }

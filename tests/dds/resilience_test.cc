@@ -190,7 +190,7 @@ TEST(SecondSet, ASecondWorldOnTheDomainIsRefusedAndTheRunningSetNeverNotices) {
   const int launcher = StartRunning(dir, 138, "60", " --fault " + pauses);
   ASSERT_NE(launcher, -1) << SetLogs(dir);
   const auto w =
-      RunShell(std::string(VIGIL_BINARY_DIR) +
+      RunShell(test::BinaryDir() +
                "/services/bin/vigil-world --domain 138 --discovery-timeout 20 --profile " +
                Profile() + " --scenario " + SourcePath(kScenario));
   EXPECT_EQ(w.exit_code, 1) << w.err;

@@ -45,8 +45,9 @@ CommandResult LaunchSecure(const ScratchDir& dir, int domain, const std::string&
 // Starts the intruder in the background; returns its pid.
 int StartIntruder(const ScratchDir& dir, int domain, const std::string& as = "",
                   const std::string& security = "") {
-  std::string cmd = std::string(VIGIL_INTRUDER) + " --domain " + std::to_string(domain) +
-                    " --profile " + Profile() + " --report " + dir.File("intruder.json");
+  std::string cmd = (test::BinaryDir() + "/tests/vigil_test_intruder") + " --domain " +
+                    std::to_string(domain) + " --profile " + Profile() + " --report " +
+                    dir.File("intruder.json");
   if (!as.empty()) cmd += " --security " + security + " --as " + as;
   const auto r = RunShell(cmd + " > " + dir.File("intruder.log") + " 2>&1 & echo $!");
   return std::stoi(r.out);
@@ -167,9 +168,9 @@ TEST(SecureSet, BadSecurityFilesStopTheLaunchNamingTheParticipantAndTheFile) {
   std::string gov = ReadTextFile(sec + "/governance.p7s");
   gov.replace(gov.find("<rtps_protection_kind>ENCRYPT"), 29, "<rtps_protection_kind>NONE   ");
   WriteTextFile(sec + "/governance.p7s", gov);
-  const auto w = RunShell(std::string(VIGIL_BINARY_DIR) + "/services/bin/vigil-world --domain 146" +
-                          " --scenario " + SourcePath(kScenario) + " --profile " + Profile() +
-                          " --security " + sec + " 2>&1");
+  const auto w =
+      RunShell(test::BinaryDir() + "/services/bin/vigil-world --domain 146" + " --scenario " +
+               SourcePath(kScenario) + " --profile " + Profile() + " --security " + sec + " 2>&1");
   EXPECT_EQ(w.exit_code, 2) << w.out;
   EXPECT_NE(w.out.find("governance.p7s"), std::string::npos) << w.out;
 }

@@ -85,7 +85,7 @@ inline int LaunchInBackground(const test::ScratchDir& dir, int domain,
                               const std::string& extra = "",
                               const std::string& scenario = kScenario) {
   const auto r = test::RunShell(
-      "(" + std::string(VIGIL_CLI) + " launch " + test::SourcePath(scenario) + " --domain " +
+      "(" + test::VigilCli() + " launch " + test::SourcePath(scenario) + " --domain " +
       std::to_string(domain) + " --mission-time " + mission_time +
       " --discovery-timeout 90 --out " + dir.path() + " --profile " + Profile() + " --insecure" +
       extra + " > " + dir.File("launch.out") + " 2> " + dir.File("launch.err") + "; echo $? > " +

@@ -42,7 +42,7 @@ bool WaitForSteps(const std::string& url, int seconds) {
 }
 
 std::string ScreenshotPath(const std::string& name) {
-  const std::string dir = std::string(VIGIL_BINARY_DIR) + "/view-screenshots";
+  const std::string dir = test::BinaryDir() + "/view-screenshots";
   std::filesystem::create_directories(dir);
   return dir + "/" + name;
 }

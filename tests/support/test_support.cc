@@ -19,6 +19,10 @@ std::string SourcePath(const std::string& relative) {
   return std::string(VIGIL_SOURCE_DIR) + "/" + relative;
 }
 
+std::string BinaryDir() { return VIGIL_BINARY_DIR; }
+
+std::string VigilCli() { return VIGIL_CLI; }
+
 ScratchDir::ScratchDir(const std::string& tag) {
   static std::atomic<int> counter{0};
   path_ = std::string(VIGIL_BINARY_DIR) + "/test-scratch/" + tag + "-" +

@@ -12,6 +12,14 @@ namespace vigil::test {
 /// an absolute path (a scenario written into a ScratchDir) is returned as it is.
 std::string SourcePath(const std::string& relative);
 
+/// The build tree (absolute), e.g. BinaryDir() + "/services/bin/vigil-world". Its location is
+/// compiled into test_support.cc alone, so that the other test files compile the same in any
+/// clone (and ccache reuses their objects across clones).
+std::string BinaryDir();
+
+/// The built `vigil` executable the tests run.
+std::string VigilCli();
+
 /// A fresh directory under the build tree, removed when the object dies.
 class ScratchDir {
  public:

@@ -173,8 +173,8 @@ struct ViewProcess {
   int pid = -1;
   std::string url;
   ViewProcess(const ScratchDir& dir, const std::string& args) {
-    const auto r = RunShell(std::string(VIGIL_CLI) + " view " + args + " > " +
-                            dir.File("view.log") + " 2>&1 & echo $!");
+    const auto r = RunShell(test::VigilCli() + " view " + args + " > " + dir.File("view.log") +
+                            " 2>&1 & echo $!");
     pid = std::stoi(r.out);
     for (int i = 0; i < 200 && url.empty(); ++i) {
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
@@ -188,7 +188,7 @@ struct ViewProcess {
 
 /// Where the tests keep their screenshots (not removed with the scratch directories).
 std::string ScreenshotPath(const std::string& name) {
-  const std::string dir = std::string(VIGIL_BINARY_DIR) + "/view-screenshots";
+  const std::string dir = test::BinaryDir() + "/view-screenshots";
   std::filesystem::create_directories(dir);
   return dir + "/" + name;
 }
