@@ -569,7 +569,10 @@ int Launch(const std::vector<std::string>& args) {
       forwarded = true;
     }
     const bool ending = world_done != Clock::time_point{};
-    if (ending && !termed && now - world_done > std::chrono::seconds(15)) {
+    // A world killed by a signal sends no final Clock, and its members would learn of it only
+    // when its lease expires (runtime.step_timeout, ~13 s with the defaults): stop them now.
+    const bool world_killed = world != nullptr && !world->running && WIFSIGNALED(world->status);
+    if (ending && !termed && (world_killed || now - world_done > std::chrono::seconds(15))) {
       for (const auto& c : children)
         if (c.running) kill(c.pid, SIGCONT), kill(c.pid, SIGTERM);
       termed = true;
