@@ -26,48 +26,21 @@ bool Equal(double a, double b) {
 
 struct Sensor {
   int loc;
+  std::size_t slot;  ///< index of loc among the locations any walked configuration covers
   double miss, false_alarm, deadline;
 };
 
-WalkMetrics Walk(const PlacementEvaluator& ev, const std::vector<int>& placement,
-                 const std::vector<int>& path, const std::vector<double>& node_time,
-                 const std::vector<double>& edge_mid_time, const std::vector<int>& edge_loc,
-                 const std::vector<double>& recurrence, std::uint64_t key) {
+/// The combined sensors of a placement whose covered locations are `covered`
+/// (PlacementEvaluator::Covered): one per location, with its error rates.
+std::vector<Sensor> SensorsOf(const PlacementEvaluator& ev,
+                              const std::vector<std::pair<int, std::uint32_t>>& covered,
+                              const std::vector<double>& recurrence) {
   std::vector<Sensor> sensors;
-  for (const auto& [loc, mask] : ev.Covered(placement)) {
+  for (const auto& [loc, mask] : covered) {
     const ErrorRates e = ev.Errors(loc, mask);
-    sensors.push_back({loc, e.miss, e.false_alarm, recurrence[static_cast<std::size_t>(loc)]});
+    sensors.push_back({loc, 0, e.miss, e.false_alarm, recurrence[static_cast<std::size_t>(loc)]});
   }
-  std::uint64_t absent = 0, alarms = 0, passages = 0, misses = 0, detections = 0;
-  double age = 0.0;
-  for (std::size_t s = 0; s < edge_loc.size(); ++s) {
-    const int node = path[s], edge = edge_loc[s];
-    for (const Sensor& q : sensors) {
-      const double u = SharedUniform(key, s, static_cast<std::uint64_t>(q.loc));
-      if (q.loc == node || q.loc == edge) {
-        ++passages;
-        if (u < q.miss) {
-          ++misses;
-        } else {
-          // Detected at this time; the detection waits for the agent's next revisit, which falls
-          // on the multiples of its deadline r = b (4.56).
-          const double t = q.loc == node ? node_time[s] : edge_mid_time[s];
-          age += q.deadline * std::ceil(t / q.deadline) - t;
-          ++detections;
-        }
-      } else {
-        ++absent;
-        if (u >= 1.0 - q.false_alarm) ++alarms;
-      }
-    }
-  }
-  WalkMetrics w;
-  w.absent = absent, w.false_alarms = alarms, w.passages = passages, w.misses = misses;
-  w.detections = detections;
-  w.false_alarm_rate = absent ? static_cast<double>(alarms) / static_cast<double>(absent) : 0.0;
-  w.miss_rate = passages ? static_cast<double>(misses) / static_cast<double>(passages) : 0.0;
-  w.mean_age = detections ? age / static_cast<double>(detections) : 0.0;
-  return w;
+  return sensors;
 }
 
 /// The roaming object of §4.6.2: starts at a node drawn from pi and moves along the edges by the
@@ -85,10 +58,23 @@ RoamingWalk RoamingObject(const MarkovGraph& graph, const Eigen::VectorXd& pi, s
   for (std::size_t k = 0; k < graph.edges.size(); ++k)
     edge_index[static_cast<std::size_t>(graph.edges[k].from * n + graph.edges[k].to)] =
         static_cast<int>(k);
-  // The out-edges of each node in the order of graph.edges (the order the draw accumulates in).
-  std::vector<std::vector<std::size_t>> out_edges(static_cast<std::size_t>(n));
-  for (std::size_t k = 0; k < graph.edges.size(); ++k)
-    out_edges[static_cast<std::size_t>(graph.edges[k].from)].push_back(k);
+  // The out-edges of each node in the order of graph.edges (the order the draw accumulates in),
+  // with their cumulative probabilities: the step below takes the first whose cumulative
+  // probability exceeds the uniform, the last when none does (a sum that rounds below one).
+  struct Out {
+    double cum, dt;
+    int loc, to;
+  };
+  std::vector<std::vector<Out>> out(static_cast<std::size_t>(n));
+  for (const GraphEdge& e : graph.edges) {
+    auto& o = out[static_cast<std::size_t>(e.from)];
+    const double cum = (o.empty() ? 0.0 : o.back().cum) + e.probability;
+    o.push_back({cum, e.length / graph.speed,
+                 n + edge_index[static_cast<std::size_t>(e.from * n + e.to)], e.to});
+  }
+  const GraphEdge& front = graph.edges.front();  // every node has an out-edge (Validate)
+  const Out none{0.0, front.length / graph.speed,
+                 n + edge_index[static_cast<std::size_t>(front.from * n + front.to)], front.to};
   RoamingWalk w;
   auto& path = w.path;
   auto& edge_loc = w.edge_loc;
@@ -110,22 +96,78 @@ RoamingWalk RoamingObject(const MarkovGraph& graph, const Eigen::VectorXd& pi, s
     path[s] = cur;
     node_time[s] = t;
     u = Uniform01(rng);
-    acc = 0.0;
-    const GraphEdge* chosen = &graph.edges.front();  // replaced: every node has an out-edge
-    for (const std::size_t k : out_edges[static_cast<std::size_t>(cur)]) {
-      const GraphEdge& e = graph.edges[k];
-      chosen = &e;
-      acc += e.probability;
-      if (u < acc) break;
-    }
-    const int k = edge_index[static_cast<std::size_t>(chosen->from * n + chosen->to)];
-    edge_loc[s] = n + k;
-    const double dt = chosen->length / graph.speed;
-    edge_mid[s] = t + dt / 2.0;
-    t += dt;
-    cur = chosen->to;
+    const auto& o = out[static_cast<std::size_t>(cur)];
+    // The first edge with u < cum, found without a data-dependent branch (u is random: a
+    // branch on it is mispredicted about every other step).
+    std::size_t pick = o.size() - 1;
+    for (std::size_t j = o.size(); j-- > 0;) pick = u < o[j].cum ? j : pick;
+    const Out& e = o.empty() ? none : o[pick];
+    edge_loc[s] = e.loc;
+    edge_mid[s] = t + e.dt / 2.0;
+    t += e.dt;
+    cur = e.to;
   }
   return w;
+}
+
+/// Walks every configuration of `configs` over the same roaming object at once: the shared
+/// uniform of each (step, location) is drawn once per step for all of them, and each
+/// configuration still takes its sensors in its own order (its sums are those of a walk alone).
+std::vector<WalkMetrics> WalkConfigurations(std::vector<std::vector<Sensor>> configs,
+                                            const RoamingWalk& walk, std::uint64_t key) {
+  std::vector<int> locs;
+  for (const auto& c : configs)
+    for (const Sensor& q : c) locs.push_back(q.loc);
+  std::sort(locs.begin(), locs.end());
+  locs.erase(std::unique(locs.begin(), locs.end()), locs.end());
+  for (auto& c : configs)
+    for (Sensor& q : c)
+      q.slot = static_cast<std::size_t>(std::lower_bound(locs.begin(), locs.end(), q.loc) -
+                                        locs.begin());
+  struct Counts {
+    std::uint64_t absent = 0, alarms = 0, passages = 0, misses = 0, detections = 0;
+    double age = 0.0;
+  };
+  std::vector<Counts> counts(configs.size());
+  std::vector<double> u(locs.size());
+  for (std::size_t s = 0; s < walk.edge_loc.size(); ++s) {
+    const int node = walk.path[s], edge = walk.edge_loc[s];
+    for (std::size_t i = 0; i < locs.size(); ++i)
+      u[i] = SharedUniform(key, s, static_cast<std::uint64_t>(locs[i]));
+    for (std::size_t c = 0; c < configs.size(); ++c) {
+      Counts& k = counts[c];
+      for (const Sensor& q : configs[c]) {
+        if (q.loc == node || q.loc == edge) {
+          ++k.passages;
+          if (u[q.slot] < q.miss) {
+            ++k.misses;
+          } else {
+            // Detected at this time; the detection waits for the agent's next revisit, which
+            // falls on the multiples of its deadline r = b (4.56).
+            const double t = q.loc == node ? walk.node_time[s] : walk.edge_mid[s];
+            k.age += q.deadline * std::ceil(t / q.deadline) - t;
+            ++k.detections;
+          }
+        } else {
+          ++k.absent;
+          if (u[q.slot] >= 1.0 - q.false_alarm) ++k.alarms;
+        }
+      }
+    }
+  }
+  std::vector<WalkMetrics> out(configs.size());
+  for (std::size_t c = 0; c < configs.size(); ++c) {
+    const Counts& k = counts[c];
+    WalkMetrics& w = out[c];
+    w.absent = k.absent, w.false_alarms = k.alarms, w.passages = k.passages, w.misses = k.misses;
+    w.detections = k.detections;
+    w.false_alarm_rate =
+        k.absent ? static_cast<double>(k.alarms) / static_cast<double>(k.absent) : 0.0;
+    w.miss_rate =
+        k.passages ? static_cast<double>(k.misses) / static_cast<double>(k.passages) : 0.0;
+    w.mean_age = k.detections ? k.age / static_cast<double>(k.detections) : 0.0;
+  }
+  return out;
 }
 
 }  // namespace
@@ -205,25 +247,28 @@ StudyRun RunStudyInstance(const StudyConfig& config, std::uint64_t seed, std::ui
 
   const RoamingWalk walk = RoamingObject(problem.graph, ev[0]->stationary(),
                                          static_cast<std::size_t>(config.walk_steps), rng);
-  const auto& path = walk.path;
-  const auto& node_time = walk.node_time;
-  const auto& edge_mid = walk.edge_mid;
-  const auto& edge_loc = walk.edge_loc;
-  const auto& graph = problem.graph;
-  const std::vector<double> recurrence = LocationRecurrenceTimes(graph);
+  const std::vector<double> recurrence = LocationRecurrenceTimes(problem.graph);
   const std::uint64_t key = DeriveSeed(seed, run) ^ 0x5bd1e9955bd1e995ULL;
   // A walk depends on the placement only through its covered locations and their agent sets
   // (the three evaluators share every datum but the objective): equal sets, equal metrics.
   std::array<std::vector<std::pair<int, std::uint32_t>>, 3> covered;
+  std::array<std::size_t, 3> same{};  // the first scheme with the same covered set
+  std::vector<std::vector<Sensor>> configs;
+  std::array<std::size_t, 3> config_of{};
   for (std::size_t s = 0; s < 3; ++s) {
     covered[s] = ev[s]->Covered(out.placement[s]);
-    std::size_t same = s;
-    for (std::size_t e = 0; e < s && same == s; ++e)
-      if (covered[e] == covered[s]) same = e;
-    out.walk[s] = same < s ? out.walk[same]
-                           : Walk(*ev[s], out.placement[s], path, node_time, edge_mid, edge_loc,
-                                  recurrence, key);
+    same[s] = s;
+    for (std::size_t e = 0; e < s && same[s] == s; ++e)
+      if (covered[e] == covered[s]) same[s] = e;
+    if (same[s] == s) {
+      config_of[s] = configs.size();
+      configs.push_back(SensorsOf(*ev[s], covered[s], recurrence));
+    } else {
+      config_of[s] = config_of[same[s]];
+    }
   }
+  const std::vector<WalkMetrics> metrics = WalkConfigurations(std::move(configs), walk, key);
+  for (std::size_t s = 0; s < 3; ++s) out.walk[s] = metrics[config_of[s]];
   out.winner = {MinimumOf({out.walk[0].false_alarm_rate, out.walk[1].false_alarm_rate,
                            out.walk[2].false_alarm_rate}),
                 MinimumOf({out.walk[0].miss_rate, out.walk[1].miss_rate, out.walk[2].miss_rate}),
@@ -236,9 +281,10 @@ WalkMetrics WalkPlacement(const PlacementEvaluator& ev, const std::vector<int>& 
   Rng rng = MakeRng(seed, 0);
   const RoamingWalk walk =
       RoamingObject(ev.problem().graph, ev.stationary(), static_cast<std::size_t>(steps), rng);
-  return Walk(ev, placement, walk.path, walk.node_time, walk.edge_mid, walk.edge_loc,
-              LocationRecurrenceTimes(ev.problem().graph),
-              DeriveSeed(seed, 1) ^ 0x5bd1e9955bd1e995ULL);
+  const auto recurrence = LocationRecurrenceTimes(ev.problem().graph);
+  return WalkConfigurations({SensorsOf(ev, ev.Covered(placement), recurrence)}, walk,
+                            DeriveSeed(seed, 1) ^ 0x5bd1e9955bd1e995ULL)
+      .front();
 }
 
 void StudyTally::Add(const StudyRun& r) {
