@@ -50,6 +50,15 @@ TEST_P(ProcessSetTest, FullSetVisitsEveryStationaryAgentAndRecordsWhatOneProcess
   const auto manifest = nlohmann::json::parse(test::ReadTextFile(dir.File("manifest.json")));
   EXPECT_EQ(manifest["processes"].size(), variant == "central" ? 11u : 10u);
   EXPECT_EQ(manifest["scenario_sha256"], rec.header.scenario_sha256());
+  // What the set cost per step, read from /proc every 0.25 s of the run (301 steps take longer).
+  const auto& cost = manifest["outcome"]["lockstep_cost"];
+  ASSERT_TRUE(cost.is_object()) << manifest.dump();
+  EXPECT_GT(cost["steps"].get<double>(), 0.0) << cost.dump();
+  EXPECT_GT(cost["cpu_ms_per_step"].get<double>(), 0.0) << cost.dump();
+  EXPECT_GT(cost["voluntary_switches_per_step"].get<double>(), 1.0) << cost.dump();
+  EXPECT_GE(cost["context_switches_per_step"].get<double>(),
+            cost["voluntary_switches_per_step"].get<double>())
+      << cost.dump();
   // Determinism: the same scenario and seed in one process give the same samples.
   EXPECT_TRUE(EqualsInProcessRun(dir.File("run.vrec"), kScenario,
                                  {"--variant", variant, "--mission-time", "30"}));

@@ -484,8 +484,10 @@ int Launch(const std::vector<std::string>& args) {
         startup_seconds = std::chrono::duration<double>(now - start).count();
       }
       started = true;
+      // Every 0.25 s: reading /proc for ~10 threads of each process every 50 ms made this
+      // launcher ~13 % of the set's CPU (perf), on the cores the set steps on.
       if (!ck.final && ck.step > cost_last_step &&
-          std::chrono::duration<double>(now - cost_read).count() >= 0.05) {
+          std::chrono::duration<double>(now - cost_read).count() >= 0.25) {
         cost_at_end = CostOf(children);
         cost_last_step = ck.step;
         cost_read = now;

@@ -54,21 +54,43 @@ std::string LastLine(const std::string& path) {
 
 namespace {
 
+// The text of a small /proc file in one read (its counters are consistent within one read).
+std::string ReadProcFile(const std::string& path) {
+  std::string text;
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return text;
+  char buf[4096];
+  const ssize_t n = ::read(fd, buf, sizeof buf);
+  ::close(fd);
+  if (n > 0) text.assign(buf, static_cast<std::size_t>(n));
+  return text;
+}
+
 // utime + stime of a whole process (every thread), in seconds; 0 when it is gone.
 double CpuSecondsOf(pid_t pid) {
-  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
-  std::string text;
-  std::getline(in, text);
+  const std::string text = ReadProcFile("/proc/" + std::to_string(pid) + "/stat");
   const auto close = text.rfind(')');  // the command name may hold spaces
   if (close == std::string::npos) return 0.0;
-  std::istringstream rest(text.substr(close + 2));
-  std::string field;
+  // Fields 14 and 15 (1-based, proc(5)); field 3 starts two characters after the ')'.
+  const char* at = text.c_str() + close + 2;
   unsigned long long utime = 0, stime = 0;
-  for (int i = 3; i <= 15 && rest >> field; ++i) {  // fields 14 and 15 (1-based) of proc(5)
-    if (i == 14) utime = std::stoull(field);
-    if (i == 15) stime = std::stoull(field);
+  for (int i = 3; i <= 15 && *at != '\0'; ++i) {
+    char* end = nullptr;
+    const unsigned long long v = std::strtoull(at, &end, 10);
+    if (i == 14) utime = v;
+    if (i == 15) stime = v;
+    at = end != at ? end : std::strchr(at, ' ');  // a non-numeric field (the state letter)
+    if (at == nullptr) break;
+    while (*at == ' ') ++at;
   }
   return static_cast<double>(utime + stime) / static_cast<double>(sysconf(_SC_CLK_TCK));
+}
+
+// The number after `key` in a /proc status text, or -1.
+long long StatusField(const std::string& text, const char* key) {
+  const auto at = text.find(key);
+  if (at == std::string::npos) return -1;
+  return std::strtoll(text.c_str() + at + std::strlen(key), nullptr, 10);
 }
 
 // Context switches of every thread of a process (/proc/PID/task/TID/status).
@@ -88,19 +110,13 @@ void ReadSwitchesOf(pid_t pid) {
   std::error_code ec;
   for (const auto& task :
        std::filesystem::directory_iterator("/proc/" + std::to_string(pid) + "/task", ec)) {
-    std::ifstream in(task.path() / "status");
-    std::string key;
-    std::uint64_t value = 0, voluntary = 0, involuntary = 0;
-    bool read = false;
-    while (in >> key) {
-      if (key == "voluntary_ctxt_switches:" && in >> value) {
-        voluntary = value, read = true;
-      } else if (key == "nonvoluntary_ctxt_switches:" && in >> value) {
-        involuntary = value;
-      }
-    }
+    const std::string text = ReadProcFile((task.path() / "status").string());
+    const long long voluntary = StatusField(text, "\nvoluntary_ctxt_switches:");
+    const long long involuntary = StatusField(text, "\nnonvoluntary_ctxt_switches:");
+    const bool read = voluntary >= 0 && involuntary >= 0;
     if (read)
-      SeenCounts().threads[{pid, task.path().filename().string()}] = {voluntary, involuntary};
+      SeenCounts().threads[{pid, task.path().filename().string()}] = {
+          static_cast<std::uint64_t>(voluntary), static_cast<std::uint64_t>(involuntary)};
   }
 }
 
