@@ -41,10 +41,12 @@ if(VIGIL_SANITIZE)
     add_compile_options(-fno-sanitize-recover=undefined)
   endif()
 endif()
-# Extra flags for the code the tests spend their time in (vigil_core, vigil_sim) only. The
-# sanitizer builds compile everything at -O0 (under ASan half the compile time of -O1) and these
-# two libraries at -O1 (VIGIL_HOT_FLAGS="-O1": later on the command line, so it wins).
-set(VIGIL_HOT_FLAGS "" CACHE STRING "Extra compile flags for vigil_core and vigil_sim only, e.g. -O1")
+# Extra flags for the code the tests spend their time in (vigil_core, vigil_sim, vigil_io) only.
+# The sanitizer builds compile everything at -O0 (under ASan half the compile time of -O1) and
+# these three libraries at -O1 (VIGIL_HOT_FLAGS="-O1": later on the command line, so it wins).
+# vigil_io holds the recording reader and the MCAP export that recording_fuzz runs on every
+# input: at -O0 that one fuzz test took ~140 s of the asan job, at -O1 56 s.
+set(VIGIL_HOT_FLAGS "" CACHE STRING "Extra compile flags for vigil_core, vigil_sim and vigil_io only, e.g. -O1")
 
 # libFuzzer (clang only): the fuzz targets in tests/fuzz become libFuzzer binaries instead of
 # seed-corpus replay tests; everything is instrumented for coverage, ASan and UBSan.
@@ -104,7 +106,7 @@ add_subdirectory(services)
 add_subdirectory(tools)
 if(VIGIL_HOT_FLAGS)
   separate_arguments(_hot_flags UNIX_COMMAND "${VIGIL_HOT_FLAGS}")
-  foreach(hot vigil_core vigil_sim)
+  foreach(hot vigil_core vigil_sim vigil_io)
     get_target_property(_type ${hot} TYPE)
     if(NOT _type STREQUAL "INTERFACE_LIBRARY")
       target_compile_options(${hot} PRIVATE ${_hot_flags})

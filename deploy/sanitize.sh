@@ -6,8 +6,8 @@
 #         the placement study, and a DDS process set (services/dds: Fast DDS listener threads
 #         against the process loops), flown once and compared with its in-process twin.
 # Both use clang (half GCC's compile time under ASan + UBSan) and build only the targets their
-# tests need, at -O0 -g1 but vigil_core and vigil_sim at -O1 (the code the tests spend their time
-# in): -O0 halves the compile time of -O1 under ASan. A sanitizer report fails the job: ASan and
+# tests need, at -O0 -g1 but vigil_core, vigil_sim and vigil_io at -O1 (the code the tests spend
+# their time in): -O0 halves the compile time of -O1 under ASan. A sanitizer report fails the job: ASan and
 # UBSan abort the process, every report is also written to BUILD/sanitizer-reports/ and any file
 # there fails it (TSan keeps running after a report).
 #   asan-fuzz: the fuzz targets of asan alone, in build-asan/ (what CI runs: see .ci/run).
