@@ -183,31 +183,37 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(SecondSet, ASecondWorldOnTheDomainIsRefusedAndTheRunningSetNeverNotices) {
   ScratchDir dir("second-world");
-  // Two scheduled pauses hold the running set for at least 16 s whatever its speed (601 steps
-  // once took 2 s, and the set had ended before the second world looked); a pause shorter than
-  // the step timeout is survived and leaves the recording as the in-process run's.
-  const std::string pauses = "100:sensor/1:pause:8,200:sensor/2:pause:8";
-  const int launcher = StartRunning(dir, 138, "60", " --fault " + pauses);
+  // The running set is held while the newcomers try: sensor/1 is stopped (SIGSTOP) until they are
+  // done, which a pause shorter than the step timeout survives without a trace in the recording.
+  // The step timeout is 30 s here, so that a slow machine still finishes the checks within it
+  // (601 steps once took 2 s: without the hold the set could end before the newcomers look).
+  auto scenario = nlohmann::json::parse(ReadTextFile(SourcePath(kScenario)));
+  scenario["runtime"]["step_timeout"] = 30;
+  const std::string held = dir.File("held.json");
+  WriteTextFile(held, scenario.dump(2));
+  const int launcher = StartRunning(dir, 138, "60", "", held);
   ASSERT_NE(launcher, -1) << SetLogs(dir);
+  const int sensor = ChildPids(dir, "sensor/1").at(0);
+  ASSERT_EQ(kill(sensor, SIGSTOP), 0);
   const auto w =
       RunShell(test::BinaryDir() +
                "/services/bin/vigil-world --domain 138 --discovery-timeout 20 --profile " +
                Profile() + " --scenario " + SourcePath(kScenario));
-  EXPECT_EQ(w.exit_code, 1) << w.err;
-  EXPECT_NE(w.err.find("domain 138 is in use"), std::string::npos) << w.err;
   // A second launch by mistake is refused the same way.
   ScratchDir dir2("second-launch");
   const auto l2 = RunVigil({"launch", SourcePath(kScenario), "--domain", "138", "--mission-time",
                             "5", "--discovery-timeout", "20", "--out", dir2.path(), "--profile",
                             Profile(), "--insecure"});
+  ASSERT_EQ(kill(sensor, SIGCONT), 0);
+  EXPECT_EQ(w.exit_code, 1) << w.err;
+  EXPECT_NE(w.err.find("domain 138 is in use"), std::string::npos) << w.err;
   EXPECT_EQ(l2.exit_code, 1);
   EXPECT_NE(l2.err.find("domain 138 is in use"), std::string::npos) << l2.err;
   ASSERT_EQ(WaitExit(launcher, 120), 0);
   EXPECT_EQ(LaunchExitCode(dir), 0);
   const auto out = ReadTextFile(dir.File("launch.out"));
   EXPECT_EQ(out.find("processes lost"), std::string::npos) << out;
-  EXPECT_TRUE(EqualsInProcessRun(dir.File("run.vrec"), kScenario,
-                                 {"--mission-time", "60", "--fault", pauses}));
+  EXPECT_TRUE(EqualsInProcessRun(dir.File("run.vrec"), held, {"--mission-time", "60"}));
 }
 
 TEST(ExitCode, AKilledWorldEndsTheSetWithExitOneNamingTheWorld) {

@@ -259,7 +259,7 @@ int Launch(const std::vector<std::string>& args) {
                                                  security.PropertiesOf(ddsbus::kLauncher), peers);
     bus->CreateEndpoints({}, {sim::Topic::kClock});
     bus->CreateControl(true, true);
-    if (!world_here) bus->SubscribeConfig();
+    bus->SubscribeConfig();  // whose Clocks are our run's (below); the run id, without the world
   } catch (const cli::UsageError&) {
     throw;
   } catch (const std::exception& e) {
@@ -460,11 +460,16 @@ int Launch(const std::vector<std::string>& args) {
         if (!rx.configs.empty()) run_id = rx.configs.begin()->first;  // the oldest run
       });
     // Follow the clock: scheduled faults act on the real processes at their steps.
+    // Only our run's Clocks: those of the world that announced our run's MissionConfig (another
+    // set on the domain, which our world refuses to join, has a world and a Clock too).
     std::vector<sim::Clock> clocks;
     bus->With([&](ddsbus::Received& rx) {
+      const auto ours = run_id.empty() ? rx.configs.end() : rx.configs.find(run_id);
       for (auto it = rx.by_step.begin(); it != rx.by_step.end();) {
         for (const auto& e : it->second)
-          if (const auto* c = std::get_if<sim::Clock>(&e.payload); c && e.source == "world")
+          if (const auto* c = std::get_if<sim::Clock>(&e.payload); c && e.source == "world" &&
+                                                                   ours != rx.configs.end() &&
+                                                                   e.origin == ours->second.origin)
             clocks.push_back(*c);
         it = rx.by_step.erase(it);
       }
@@ -572,9 +577,17 @@ int Launch(const std::vector<std::string>& args) {
     }
     const bool ending = world_done != Clock::time_point{};
     // A world killed by a signal sends no final Clock, and its members would learn of it only
-    // when its lease expires (runtime.step_timeout, ~13 s with the defaults): stop them now.
-    const bool world_killed = world != nullptr && !world->running && WIFSIGNALED(world->status);
-    if (ending && !termed && (world_killed || now - world_done > std::chrono::seconds(15))) {
+    // when its lease expires (runtime.step_timeout, ~13 s with the defaults); a world that failed
+    // before Clock 0 (refused a busy domain, gave up on a member) leaves members that wait out
+    // their discovery timeout for it. Either way there is no run to finish: stop them now (after
+    // 1 s in the second case, in which the members that saw the world leave say who was missing).
+    const bool world_gone = world != nullptr && !world->running;
+    const bool world_killed = world_gone && WIFSIGNALED(world->status);
+    const bool never_ran =
+        world_gone && !started && !(WIFEXITED(world->status) && WEXITSTATUS(world->status) == 0);
+    if (ending && !termed &&
+        (world_killed || (never_ran && now - world_done > std::chrono::seconds(1)) ||
+         now - world_done > std::chrono::seconds(15))) {
       for (const auto& c : children)
         if (c.running) kill(c.pid, SIGCONT), kill(c.pid, SIGTERM);
       termed = true;
