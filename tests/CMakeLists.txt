@@ -95,7 +95,9 @@ foreach(dir ${_areas})
     # never fight for the 2 cores during discovery (a set that started next to two others once
     # took > 60 s). A lock, not RUN_SERIAL: the set's processes mostly wait on each other, so the
     # other slot runs a unit test beside it (all but clang_tidy: 293 -> 233 s, one run each).
-    gtest_discover_tests(${exe} PROPERTIES LABELS ${area} RESOURCE_LOCK vigil_dds_set
+    # COST: a clean tree has no timing history, and ctest would start these last, one after the
+    # other, with the other slot idle; started first, the unit tests fill that slot.
+    gtest_discover_tests(${exe} PROPERTIES LABELS ${area} RESOURCE_LOCK vigil_dds_set COST 1000
                                            DISCOVERY_TIMEOUT 60)
   else()
     gtest_discover_tests(${exe} PROPERTIES LABELS ${area} DISCOVERY_TIMEOUT 60)
