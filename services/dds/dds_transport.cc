@@ -361,33 +361,27 @@ class ParticipantListener : public fdds::DomainParticipantListener {
       fdds::DomainParticipant*,
       eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
     using S = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
+    const std::string origin = PrefixText(info.info.m_guid.guidPrefix);
     if (info.status == S::DISCOVERED_PARTICIPANT) {
       const std::string name = info.info.m_participantName.to_string();
-      spdlog::debug("discovered participant '{}' {}", name,
-                    PrefixText(info.info.m_guid.guidPrefix));
+      spdlog::debug("discovered participant '{}' {}", name, origin);
       {
+        std::lock_guard<std::mutex> lock(impl_->mu);
         // Until one of its writers names it by partition: a Discovery Server tells a client
         // only of the remote endpoints on topics the client has endpoints on, so a member may
         // match a reader of a participant whose writers it never hears of.
-        std::lock_guard<std::mutex> lock(impl_->mu);
-        if (!name.empty()) impl_->rx.name_of.emplace(PrefixText(info.info.m_guid.guidPrefix), name);
-      }
-      if (name == "world") {
-        std::lock_guard<std::mutex> lock(impl_->mu);
+        if (!name.empty()) impl_->rx.name_of.emplace(origin, name);
         // In a secure set only a world that authenticates counts (another set's world, of
         // another CA, is discovered here too but will never send us its MissionConfig).
-        const std::string origin = PrefixText(info.info.m_guid.guidPrefix);
-        if (impl_->secure)
-          impl_->unauthenticated_worlds.insert(origin);
-        else
-          impl_->rx.worlds.insert(origin);
+        if (name == "world")
+          (impl_->secure ? impl_->unauthenticated_worlds : impl_->rx.worlds).insert(origin);
       }
       impl_->cv.notify_all();
     }
     if (info.status != S::REMOVED_PARTICIPANT && info.status != S::DROPPED_PARTICIPANT) return;
     {
       std::lock_guard<std::mutex> lock(impl_->mu);
-      impl_->rx.gone[PrefixText(info.info.m_guid.guidPrefix)] =
+      impl_->rx.gone[origin] =
           info.status == S::REMOVED_PARTICIPANT ? "left the domain" : "participant lease expired";
     }
     impl_->cv.notify_all();
@@ -399,13 +393,13 @@ class ParticipantListener : public fdds::DomainParticipantListener {
       fdds::DomainParticipant*,
       eprosima::fastrtps::rtps::ParticipantAuthenticationInfo&& info) override {
     using A = eprosima::fastrtps::rtps::ParticipantAuthenticationInfo;
+    const std::string origin = PrefixText(info.guid.guidPrefix);
     if (info.status == A::AUTHORIZED_PARTICIPANT) {
-      spdlog::debug("authenticated {}", PrefixText(info.guid.guidPrefix));
+      spdlog::debug("authenticated {}", origin);
       std::lock_guard<std::mutex> lock(impl_->mu);
-      if (impl_->unauthenticated_worlds.erase(PrefixText(info.guid.guidPrefix)))
-        impl_->rx.worlds.insert(PrefixText(info.guid.guidPrefix));
+      if (impl_->unauthenticated_worlds.erase(origin)) impl_->rx.worlds.insert(origin);
     } else
-      spdlog::warn("refused by DDS Security: participant {}", PrefixText(info.guid.guidPrefix));
+      spdlog::warn("refused by DDS Security: participant {}", origin);
   }
 #endif
   void on_publisher_discovery(fdds::DomainParticipant*,

@@ -52,14 +52,21 @@ TEST_P(ExternalAgent, JoinsACentralSetAsAgent2AndVisitsWhereThePlannerSendsIt) {
     agent_security = " --security " + dir.File("sec/external/agent_2");
   }
   // A secure start-up that Fast DDS 2.9.1 leaves with a pair unauthenticated (the world then
-  // names who never joined) is tried again, as the secure-set tests do (set_support.h).
-  for (int attempt = 0; attempt < (secure ? 3 : 1); ++attempt) {
+  // names who never joined) is tried again, as the secure-set tests do (set_support.h); a plain
+  // one once more, for the start-up that leaves a participant undiscovered for the whole
+  // discovery timeout (as in ExternalAgentIn below: seen once here, under load, agent/2 unmatched
+  // by everyone).
+  const int attempts = secure ? 3 : 2;
+  for (int attempt = 0; attempt < attempts; ++attempt) {
     const auto bg = test::RunShell(
         "{ " + test::VigilCli() + " launch " + scenario + " --variant central --domain " + domain +
         " --mission-time 30 --discovery-timeout 90" + security + " --external agent/2 --out " +
         dir.File("run") + " --profile " + profile + " > " + dir.File("launch.out") + " 2> " +
         dir.File("launch.err") + "; echo $? > " + dir.File("launch.rc") + "; } & echo $!");
     const int launcher = std::stoi(bg.out);
+    // The agent joins once the set's processes run, as a user starts it after `vigil launch`.
+    for (int i = 0; i < 150 && !std::filesystem::exists(dir.File("run/logs/logger.log")); ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
     const auto agent = test::RunShell(
         test::BinaryDir() + "/tools/external_agent_example/vigil_external_agent --id 2 --domain " +
         domain + " --profile " + profile + agent_security + " --timeout 120");
@@ -67,9 +74,9 @@ TEST_P(ExternalAgent, JoinsACentralSetAsAgent2AndVisitsWhereThePlannerSendsIt) {
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
     ASSERT_NE(kill(launcher, 0), 0) << "vigil launch did not finish";
     const auto err = test::ReadTextFile(dir.File("launch.err"));
-    if (attempt + 1 < (secure ? 3 : 1) &&
-        err.find("not every participant joined") != std::string::npos) {
-      std::cerr << "secure start-up failed; retrying:\n" << err << "\n";
+    if (attempt + 1 < attempts && err.find("not every participant joined") != std::string::npos) {
+      std::cerr << "start-up failed; retrying:\n" << err << "\n";
+      std::filesystem::remove_all(dir.File("run"));
       continue;
     }
     EXPECT_EQ(agent.exit_code, 0) << agent.err;
