@@ -609,7 +609,12 @@ int Launch(const std::vector<std::string>& args) {
     waitpid(own_server.pid, nullptr, 0);
   }
   const double wall = std::chrono::duration<double>(Clock::now() - start).count();
-  const auto shm_left = shm::RemoveLeftovers(shm_before, 0.0, left);
+  // What this process maps counts as unheld even when its participant is stuck in Fast DDS's
+  // teardown (`left` false): the launcher then exits at the end without waiting for it, and what
+  // that participant maps would outlive it. A rehearsal's 33-process set over --peers kept 72
+  // entries so: one participant's segment and the port files of every peer, as the launcher's
+  // own participant holds them; every process of the set had exited.
+  const auto shm_left = shm::RemoveLeftovers(shm_before, 0.0, /*ignore_self=*/true);
 
   // The exit code tells the truth: the world's verdict on the run, or the process that failed.
   int code = 0;
