@@ -124,48 +124,42 @@ std::vector<WalkMetrics> WalkConfigurations(std::vector<std::vector<Sensor>> con
     for (Sensor& q : c)
       q.slot = static_cast<std::size_t>(std::lower_bound(locs.begin(), locs.end(), q.loc) -
                                         locs.begin());
-  struct Counts {
-    std::uint64_t absent = 0, alarms = 0, passages = 0, misses = 0, detections = 0;
-    double age = 0.0;
-  };
-  std::vector<Counts> counts(configs.size());
+  // The counts go straight into each configuration's metrics; the ages are summed beside them.
+  std::vector<WalkMetrics> out(configs.size());
+  std::vector<double> age(configs.size(), 0.0);
   std::vector<double> u(locs.size());
   for (std::size_t s = 0; s < walk.edge_loc.size(); ++s) {
     const int node = walk.path[s], edge = walk.edge_loc[s];
     for (std::size_t i = 0; i < locs.size(); ++i)
       u[i] = SharedUniform(key, s, static_cast<std::uint64_t>(locs[i]));
     for (std::size_t c = 0; c < configs.size(); ++c) {
-      Counts& k = counts[c];
+      WalkMetrics& w = out[c];
       for (const Sensor& q : configs[c]) {
         if (q.loc == node || q.loc == edge) {
-          ++k.passages;
+          ++w.passages;
           if (u[q.slot] < q.miss) {
-            ++k.misses;
+            ++w.misses;
           } else {
             // Detected at this time; the detection waits for the agent's next revisit, which
             // falls on the multiples of its deadline r = b (4.56).
             const double t = q.loc == node ? walk.node_time[s] : walk.edge_mid[s];
-            k.age += q.deadline * std::ceil(t / q.deadline) - t;
-            ++k.detections;
+            age[c] += q.deadline * std::ceil(t / q.deadline) - t;
+            ++w.detections;
           }
         } else {
-          ++k.absent;
-          if (u[q.slot] >= 1.0 - q.false_alarm) ++k.alarms;
+          ++w.absent;
+          if (u[q.slot] >= 1.0 - q.false_alarm) ++w.false_alarms;
         }
       }
     }
   }
-  std::vector<WalkMetrics> out(configs.size());
   for (std::size_t c = 0; c < configs.size(); ++c) {
-    const Counts& k = counts[c];
     WalkMetrics& w = out[c];
-    w.absent = k.absent, w.false_alarms = k.alarms, w.passages = k.passages, w.misses = k.misses;
-    w.detections = k.detections;
     w.false_alarm_rate =
-        k.absent ? static_cast<double>(k.alarms) / static_cast<double>(k.absent) : 0.0;
+        w.absent ? static_cast<double>(w.false_alarms) / static_cast<double>(w.absent) : 0.0;
     w.miss_rate =
-        k.passages ? static_cast<double>(k.misses) / static_cast<double>(k.passages) : 0.0;
-    w.mean_age = k.detections ? k.age / static_cast<double>(k.detections) : 0.0;
+        w.passages ? static_cast<double>(w.misses) / static_cast<double>(w.passages) : 0.0;
+    w.mean_age = w.detections ? age[c] / static_cast<double>(w.detections) : 0.0;
   }
   return out;
 }
