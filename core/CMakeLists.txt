@@ -9,3 +9,9 @@ vigil_warnings(vigil_core)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
 target_link_libraries(vigil_core PUBLIC PkgConfig::CLP)
+# The Monte Carlo placement study's loops (the roaming walk, the exhaustive search) run 14 % faster
+# at -O3 than at -O2, with identical tables (docs/measurements.md, "Place study row"). -O3 changes
+# no floating-point rule (no -ffast-math), so results stay bit for bit the same. In the sanitizer
+# builds this comes after VIGIL_HOT_FLAGS and wins there too.
+set_source_files_properties(placement/study.cc placement/objective.cc placement/solver.cc
+                            PROPERTIES COMPILE_OPTIONS "-O3")

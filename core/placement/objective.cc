@@ -168,6 +168,29 @@ PlacementEvaluator::PlacementEvaluator(const PlacementProblem& problem) : proble
     out_weight_[static_cast<std::size_t>(e.from)] += w;
     edge_weight_[static_cast<std::size_t>(n_) + k] = w;
   }
+  SetUpObjective();
+}
+
+PlacementEvaluator::PlacementEvaluator(const PlacementEvaluator& model, Objective objective)
+    : PlacementEvaluator(model) {
+  problem_.objective = objective;
+  term_.clear();
+  SetUpObjective();
+}
+
+bool PlacementEvaluator::Tabulated() const {
+  return static_cast<std::uint64_t>(m_) * (1u << g_) <= (1u << 20);
+}
+
+void PlacementEvaluator::SetUpObjective() {
+  const std::uint32_t masks = 1u << g_;
+  if (problem_.objective != Objective::kFisher && errors_.empty() && Tabulated()) {
+    errors_.resize(static_cast<std::size_t>(m_) * masks);
+    for (int l = 0; l < m_; ++l)
+      for (std::uint32_t s = 1; s < masks; ++s)
+        errors_[static_cast<std::size_t>(l) * masks + s] =
+            ClassifierErrors(rho_[static_cast<std::size_t>(l)], problem_.object_mean, var_[s]);
+  }
   switch (problem_.objective) {
     case Objective::kFisher:
       base_ = 0.0;
@@ -181,7 +204,7 @@ PlacementEvaluator::PlacementEvaluator(const PlacementProblem& problem) : proble
       for (int i = 0; i < n_; ++i) base_ += 2.0 * pi_(i) * out_weight_[static_cast<std::size_t>(i)];
       break;
   }
-  if (static_cast<std::uint64_t>(m_) * masks <= (1u << 20)) {
+  if (Tabulated()) {
     term_.resize(static_cast<std::size_t>(m_) * masks);
     for (int l = 0; l < m_; ++l)
       for (std::uint32_t s = 1; s < masks; ++s)
@@ -192,6 +215,7 @@ PlacementEvaluator::PlacementEvaluator(const PlacementProblem& problem) : proble
 double PlacementEvaluator::CombinedVariance(std::uint32_t mask) const { return var_[mask]; }
 
 ErrorRates PlacementEvaluator::Errors(int l, std::uint32_t mask) const {
+  if (!errors_.empty() && mask != 0) return errors_[(static_cast<std::size_t>(l) << g_) + mask];
   return ClassifierErrors(rho_[static_cast<std::size_t>(l)], problem_.object_mean, var_[mask]);
 }
 
@@ -200,19 +224,16 @@ double PlacementEvaluator::ComputeTerm(int l, std::uint32_t mask) const {
   switch (problem_.objective) {
     case Objective::kFisher:
       return -rho / var_[mask];  // (4.33) with the combined sensor
-    case Objective::kMisclassification:
-      return MisclassificationProbability(rho, problem_.object_mean, var_[mask]) - rho;
+    case Objective::kMisclassification: {
+      const ErrorRates e = Errors(l, mask);  // (4.35), as MisclassificationProbability
+      return rho * e.miss + (1.0 - rho) * e.false_alarm - rho;
+    }
     case Objective::kPenalty: {
       const ErrorRates e = Errors(l, mask);
       return e.miss + e.false_alarm;  // the error factor of (4.40)/(4.41)
     }
   }
   return 0.0;
-}
-
-double PlacementEvaluator::Term(int l, std::uint32_t mask) const {
-  if (!term_.empty()) return term_[(static_cast<std::size_t>(l) << g_) + mask];
-  return ComputeTerm(l, mask);
 }
 
 double PlacementEvaluator::Cost(std::span<const int> assignment) const {
@@ -268,23 +289,37 @@ PlacementEvaluator::Incremental::Incremental(const PlacementEvaluator& ev)
     : ev_(ev),
       mask_(static_cast<std::size_t>(ev.m_), 0u),
       covered_out_(static_cast<std::size_t>(ev.n_), 0.0),
-      cost_(ev.base_) {}
+      cost_(ev.base_),
+      penalty_(ev.problem_.objective == Objective::kPenalty) {}
 
-double PlacementEvaluator::Incremental::Local(int l) const {
-  const auto& loc = ev_.locations_[static_cast<std::size_t>(l)];
-  const std::uint32_t mask = mask_[static_cast<std::size_t>(l)];
+double PlacementEvaluator::Incremental::LocalOf(int l, std::uint32_t mask, std::uint32_t node_mask,
+                                                double covered_out) const {
   if (ev_.problem_.objective != Objective::kPenalty) return mask ? ev_.Term(l, mask) : 0.0;
   // Penalty: location l changes its own term and, for an edge, its source node's term.
+  const auto& loc = ev_.locations_[static_cast<std::size_t>(l)];
   const int i = loc.from;
-  const std::uint32_t node_mask = mask_[static_cast<std::size_t>(i)];
   const double t = ev_.out_weight_[static_cast<std::size_t>(i)];
-  double v = node_mask ? ev_.Term(i, node_mask) * ev_.pi_(i) *
-                             (t - covered_out_[static_cast<std::size_t>(i)])
-                       : ev_.pi_(i) * t;
+  double v = node_mask ? ev_.Term(i, node_mask) * ev_.pi_(i) * (t - covered_out) : ev_.pi_(i) * t;
   if (!loc.IsNode())
     v += (mask ? ev_.Term(l, mask) : 1.0) * ev_.pi_(i) *
          ev_.edge_weight_[static_cast<std::size_t>(l)];
   return v;
+}
+
+double PlacementEvaluator::Incremental::Local(int l) const {
+  const auto i = static_cast<std::size_t>(ev_.locations_[static_cast<std::size_t>(l)].from);
+  return LocalOf(l, mask_[static_cast<std::size_t>(l)], mask_[i], covered_out_[i]);
+}
+
+double PlacementEvaluator::Incremental::PenaltyCostWith(int agent, int l) const {
+  const auto& loc = ev_.locations_[static_cast<std::size_t>(l)];
+  const auto i = static_cast<std::size_t>(loc.from);
+  const std::uint32_t before = mask_[static_cast<std::size_t>(l)];
+  const std::uint32_t mask = before | (1u << agent);
+  double covered_out = covered_out_[i];
+  if (before == 0 && !loc.IsNode()) covered_out += ev_.edge_weight_[static_cast<std::size_t>(l)];
+  const double after = LocalOf(l, mask, loc.IsNode() ? mask : mask_[i], covered_out);
+  return cost_ + (after - Local(l));
 }
 
 void PlacementEvaluator::Incremental::Add(int agent, int l) {

@@ -71,6 +71,10 @@ class PlacementEvaluator {
  public:
   /// `problem` must have passed Validate().
   explicit PlacementEvaluator(const PlacementProblem& problem);
+  /// The same model as `model` under another objective: what does not depend on the objective
+  /// (stationary distribution, priors, fused variances, classifier errors) is copied, not
+  /// recomputed (the Monte Carlo study places every instance under all three objectives).
+  PlacementEvaluator(const PlacementEvaluator& model, Objective objective);
 
   int num_agents() const { return g_; }
   int num_locations() const { return m_; }
@@ -114,18 +118,39 @@ class PlacementEvaluator {
     void Add(int agent, int l);     ///< puts `agent` at location l
     void Remove(int agent, int l);  ///< undoes Add(agent, l)
     double cost() const { return cost_; }
+    /// cost() after Add(agent, l), without changing anything: the same sum, bit for bit, so the
+    /// exhaustive search's last agent is scanned without an Add/Remove pair per placement.
+    double CostWith(int agent, int l) const {
+      if (!penalty_) {  // only l's own term changes: inline, the search's innermost step
+        const std::uint32_t mask = mask_[static_cast<std::size_t>(l)];
+        return cost_ + (ev_.Term(l, mask | (1u << agent)) - (mask ? ev_.Term(l, mask) : 0.0));
+      }
+      return PenaltyCostWith(agent, l);
+    }
 
    private:
+    double PenaltyCostWith(int agent, int l) const;
     double Local(int l) const;  ///< the cost of the units that location l changes
+    /// Local(l) with masks `mask` at l and `node_mask` at its source node, and `covered_out` as
+    /// that node's covered out-weight.
+    double LocalOf(int l, std::uint32_t mask, std::uint32_t node_mask, double covered_out) const;
     const PlacementEvaluator& ev_;
     std::vector<std::uint32_t> mask_;  ///< agents at each location
     std::vector<double> covered_out_;  ///< per node: Σ p_ij L_ij over its covered out-edges
     double cost_ = 0.0;
+    bool penalty_ = false;  ///< the objective is the penalty (4.42)
   };
 
  private:
-  double Term(int l, std::uint32_t mask) const;  ///< objective term of a covered location
+  /// Objective term of a covered location.
+  double Term(int l, std::uint32_t mask) const {
+    if (!term_.empty()) return term_[(static_cast<std::size_t>(l) << g_) + mask];
+    return ComputeTerm(l, mask);
+  }
   double ComputeTerm(int l, std::uint32_t mask) const;
+  /// base_ and term_ for problem_.objective (and errors_, when that objective uses them).
+  void SetUpObjective();
+  bool Tabulated() const;  ///< m 2^g small enough for the tables
 
   PlacementProblem problem_;
   int g_ = 0, m_ = 0, n_ = 0;
@@ -134,6 +159,7 @@ class PlacementEvaluator {
   Eigen::VectorXd pi_;
   std::vector<double> var_;          ///< by mask
   std::vector<double> term_;         ///< by l * 2^g + mask, when small enough; else empty
+  std::vector<ErrorRates> errors_;   ///< Errors() by l * 2^g + mask, when tabulated and used
   std::vector<double> out_weight_;   ///< T_i = Σ_j p_ij L_ij (node penalty, all edges uncovered)
   std::vector<double> edge_weight_;  ///< p_ij L_ij per edge location
   double base_ = 0.0;                ///< cost with no agent placed

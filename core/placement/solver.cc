@@ -4,6 +4,7 @@
 #include <bit>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 namespace vigil::placement {
@@ -61,6 +62,12 @@ struct Exhaustive {
   std::vector<int> used;  // agents per location (no colocation)
   PlacementResult r;
   bool stopped = false;
+  /// The cost of a real placement (a greedy one, found first): nothing costlier can be optimal,
+  /// so the bound prunes before the lexicographic order reaches a good incumbent.
+  double upper = std::numeric_limits<double>::infinity();
+
+  /// What a placement must not exceed (beyond the margins) to be optimal or tied.
+  double Best() const { return r.assignment.empty() ? upper : std::min(r.cost, upper); }
 
   void Visit(int j) {
     const int g = ev.num_agents(), m = ev.num_locations();
@@ -68,30 +75,35 @@ struct Exhaustive {
     for (int l = 0; l < m && !stopped; ++l) {
       if (!coloc && used[static_cast<std::size_t>(l)]) continue;
       a[static_cast<std::size_t>(j)] = l;
+      // The cost with agent j at l, without an Add/Remove pair: most placements end here (the
+      // last agent's, and every partial one the bound prunes).
+      const double cost = inc.CostWith(j, l);
+      if (j + 1 == g) {
+        Leaf(cost);
+        continue;
+      }
+      if (Hopeless(cost, j + 1)) {
+        Skip(j + 1);
+        continue;
+      }
       inc.Add(j, l);
       ++used[static_cast<std::size_t>(l)];
-      if (j + 1 < g) {
-        if (Hopeless(j + 1)) {
-          Skip(j + 1);
-        } else {
-          Visit(j + 1);
-        }
-      } else {
-        Leaf();
-      }
+      Visit(j + 1);
       --used[static_cast<std::size_t>(l)];
       inc.Remove(j, l);
     }
   }
 
-  /// Every completion of the current partial placement (agents [0, j) placed) would be pruned
-  /// by Leaf(): its incremental cost is at least cost + Σ_{a >= j} MinMarginal(a) =: lb, and
-  /// approx - best - 1e-9 max(1, |approx|) increases with approx, so lb > best + 1e-9 max(1, |lb|)
-  /// prunes them all (twice that margin covers the rounding of the incremental sums).
-  bool Hopeless(int j) const {
-    if (r.assignment.empty()) return false;
-    const double lb = inc.cost() + rest[static_cast<std::size_t>(j)];
-    return lb > r.cost + 2e-9 * std::max({1.0, std::abs(lb), std::abs(r.cost)});
+  /// Every completion of a partial placement (agents [0, j) placed, incremental cost `cost`)
+  /// would be pruned by Leaf(): its incremental cost is at least cost + Σ_{a >= j}
+  /// MinMarginal(a) =: lb, and approx - best - 1e-9 max(1, |approx|) increases with approx, so
+  /// lb > best + 1e-9 max(1, |lb|) prunes them all (twice that margin covers the rounding of the
+  /// incremental sums).
+  bool Hopeless(double cost, int j) const {
+    const double best = Best();
+    if (std::isinf(best)) return false;
+    const double lb = cost + rest[static_cast<std::size_t>(j)];
+    return lb > best + 2e-9 * std::max({1.0, std::abs(lb), std::abs(best)});
   }
 
   /// Counts the leaves below agents [0, j) as evaluated and pruned, without visiting them.
@@ -109,11 +121,11 @@ struct Exhaustive {
     if (progress && reports > 0) progress({r.stats.nodes_expanded, 0});
   }
 
-  void Leaf() {
+  /// The placement `a`, whose incremental cost is `approx`.
+  void Leaf(double approx) {
     ++r.stats.nodes_expanded;
-    const double approx = inc.cost();
     const double slack = 1e-9 * std::max(1.0, std::abs(approx));
-    if (!r.assignment.empty() && approx > r.cost + slack) {
+    if (approx > Best() + slack) {
       ++r.stats.nodes_pruned;
     } else {
       const double c = ev.Cost(a);
@@ -140,6 +152,35 @@ struct Exhaustive {
   std::vector<double> rest;  // rest[j] = Σ_{a >= j} MinMarginal(a): bound of agents j.. unplaced
 };
 
+/// The placement that puts each agent in turn where the incremental cost is lowest (g m steps,
+/// against the search's (n + |E|)^g), with its exact cost: the exhaustive search's first bound,
+/// and what a search stopped before it found better returns.
+struct Bound {
+  std::vector<int> assignment;
+  double cost = std::numeric_limits<double>::infinity();
+};
+
+Bound GreedyBound(const PlacementEvaluator& ev) {
+  const int g = ev.num_agents(), m = ev.num_locations();
+  const bool coloc = ev.problem().allow_colocation;
+  PlacementEvaluator::Incremental inc{ev};
+  std::vector<int> a(static_cast<std::size_t>(g), -1);
+  for (int j = 0; j < g; ++j) {
+    int best = -1;
+    double best_cost = 0.0;
+    for (int l = 0; l < m; ++l) {
+      if (!coloc && std::find(a.begin(), a.end(), l) != a.end()) continue;
+      const double c = inc.CostWith(j, l);
+      if (best < 0 || c < best_cost) best = l, best_cost = c;
+    }
+    if (best < 0) return {};
+    a[static_cast<std::size_t>(j)] = best;
+    inc.Add(j, best);
+  }
+  const double cost = ev.Cost(a);
+  return {std::move(a), cost};
+}
+
 PlacementResult SolveExhaustive(const PlacementEvaluator& ev, const StopCondition& stop,
                                 const ProgressFn& progress, std::size_t max_ties_listed) {
   const auto t0 = Clock::now();
@@ -150,11 +191,21 @@ PlacementResult SolveExhaustive(const PlacementEvaluator& ev, const StopConditio
   for (int j = ev.num_agents(); j-- > 0;)
     search.rest[static_cast<std::size_t>(j)] =
         search.rest[static_cast<std::size_t>(j) + 1] + ev.MinMarginal(j);
+  Bound greedy = GreedyBound(ev);
+  search.upper = greedy.cost;
   // A condition that fired before the start stops at once (the search polls in batches).
   search.stopped = stop.ShouldStop();
   if (!search.stopped) search.Visit(0);
   PlacementResult r = std::move(search.r);
   if (search.stopped) {
+    // The bound pruned what costs more than the greedy placement: it may be the best so far.
+    if (!greedy.assignment.empty() &&
+        (r.assignment.empty() || (greedy.cost < r.cost && !ev.Tied(greedy.cost, r.cost)))) {
+      r.ties.assign(1, greedy.assignment);
+      r.assignment = std::move(greedy.assignment);
+      r.cost = greedy.cost;
+      r.tie_count = 1;
+    }
     r.status = SolveStatus::kStopped;
     r.message = "stopped after " + std::to_string(r.stats.nodes_expanded) + " placements";
   } else {

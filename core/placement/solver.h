@@ -3,7 +3,9 @@
 /// One placement entry point (§4.4.2, the solver shape of core/common/solve_status.h) over three
 /// solvers, chosen by SolverOptions::kind:
 ///   - exhaustive: every placement of the g agents on the locations (with colocation, (n+|E|)^g
-///     candidates); exact; reports every placement tied with the optimum;
+///     candidates); exact; reports every placement tied with the optimum. Placements that cannot
+///     win or tie are skipped by two bounds: the cost of a greedy placement made first, and the
+///     agents' least marginal costs (PlacementEvaluator::MinMarginal);
 ///   - greedy: agents in ascending variance, each put where it lowers the cost most given the
 ///     agents already placed (the seed's greedy for Fisher without colocation, exact there by
 ///     Propositions 4.4.1/4.4.2 and the rearrangement inequality);
@@ -53,7 +55,8 @@ struct PlacementResult : SolveSummary {
 
 /// Validates the problem and the options, builds the evaluator and runs the chosen solver.
 /// Status: kOptimal (exhaustive, complete; stats.proven_bound = the optimal cost), kFeasible
-/// (greedy, k-opt), kStopped (best so far, if any), kInvalid. `progress` gets the placements
+/// (greedy, k-opt), kStopped (best so far: for the exhaustive search at least its greedy first
+/// bound), kInvalid. `progress` gets the placements
 /// evaluated, every 4096 of them.
 PlacementResult Solve(const PlacementProblem& problem, const SolverOptions& options,
                       const StopCondition& stop = {}, const ProgressFn& progress = {});

@@ -4,6 +4,9 @@
 #include <cmath>
 #include <memory>
 #include <set>
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
 
 #include "core/placement/solver.h"
 
@@ -13,11 +16,80 @@ namespace {
 /// Uniform in (0, hi]: the seed's U(0, hi) without the zero a variance or length cannot take.
 double PositiveUniform(Rng& rng, double hi) { return hi * (1.0 - Uniform01(rng)); }
 
-/// Counter-based uniform in [0, 1) for (key, step, location): the walks of the three
-/// configurations share these numbers (common random numbers), so two configurations that
+/// The walks' shared uniforms: for (key, step, location) the counter-based uniform h 2^-53 in
+/// [0, 1), h = Mix64(key ^ Mix64((step << 16) ^ location)) >> 11 (53 bits). The walks of the
+/// three configurations share these numbers (common random numbers), so two configurations that
 /// cover a location with the same combined sensor classify every passage there identically.
-double SharedUniform(std::uint64_t key, std::uint64_t step, std::uint64_t loc) {
-  return static_cast<double>(Mix64(key ^ Mix64((step << 16) ^ loc)) >> 11) * 0x1.0p-53;
+///
+/// The key-independent half, Mix64((step << 16) ^ loc), for s < steps: the
+/// same in every run of a study, so each thread keeps the columns it has made (walks of up to
+/// 4096 steps; longer ones are made each time in `scratch`).
+const std::uint64_t* InnerColumn(std::uint64_t loc, std::size_t steps,
+                                 std::vector<std::uint64_t>& scratch) {
+  thread_local std::vector<std::vector<std::uint64_t>> cache;
+  std::vector<std::uint64_t>* column = &scratch;
+  if (steps <= 4096) {
+    if (cache.size() <= loc) cache.resize(loc + 1);
+    column = &cache[loc];
+    if (column->size() == steps) return column->data();
+  }
+  column->resize(steps);
+  for (std::size_t s = 0; s < steps; ++s) (*column)[s] = Mix64((s << 16) ^ loc);
+  return column->data();
+}
+
+/// column[s] = Mix64(key ^ inner[s]) >> 11, the shared uniform h of (key, s, loc), from
+/// InnerColumn(loc): the walk's largest cost. Where the CPU has AVX2, four steps at a time (the
+/// 64-bit products from 32-bit ones: the same integers, so the same walk).
+void FillUniformColumn(std::uint64_t* column, const std::uint64_t* inner, std::size_t steps,
+                       std::uint64_t key);
+
+#if defined(__x86_64__)
+__attribute__((target("avx2"))) __m256i Mul64(__m256i a, std::uint64_t c) {
+  const __m256i lo = _mm256_set1_epi64x(static_cast<long long>(c & 0xffffffffULL));
+  const __m256i hi = _mm256_set1_epi64x(static_cast<long long>(c >> 32));
+  const __m256i cross =
+      _mm256_add_epi64(_mm256_mul_epu32(_mm256_srli_epi64(a, 32), lo), _mm256_mul_epu32(a, hi));
+  return _mm256_add_epi64(_mm256_mul_epu32(a, lo), _mm256_slli_epi64(cross, 32));
+}
+
+/// Mix64 (core/common/rng.h) of four lanes.
+__attribute__((target("avx2"))) __m256i Mix64x4(__m256i z) {
+  z = _mm256_add_epi64(z, _mm256_set1_epi64x(static_cast<long long>(0x9e3779b97f4a7c15ULL)));
+  z = Mul64(_mm256_xor_si256(z, _mm256_srli_epi64(z, 30)), 0xbf58476d1ce4e5b9ULL);
+  z = Mul64(_mm256_xor_si256(z, _mm256_srli_epi64(z, 27)), 0x94d049bb133111ebULL);
+  return _mm256_xor_si256(z, _mm256_srli_epi64(z, 31));
+}
+
+__attribute__((target("avx2"))) std::size_t FillUniformColumnAvx2(std::uint64_t* column,
+                                                                  const std::uint64_t* inner,
+                                                                  std::size_t steps,
+                                                                  std::uint64_t key) {
+  const __m256i k = _mm256_set1_epi64x(static_cast<long long>(key));
+  std::size_t s = 0;
+  for (; s + 4 <= steps; s += 4) {
+    const __m256i in = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(inner + s));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(column + s),
+                        _mm256_srli_epi64(Mix64x4(_mm256_xor_si256(k, in)), 11));
+  }
+  return s;
+}
+#endif
+
+void FillUniformColumn(std::uint64_t* column, const std::uint64_t* inner, std::size_t steps,
+                       std::uint64_t key) {
+  std::size_t s = 0;
+#if defined(__x86_64__)
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  if (avx2) s = FillUniformColumnAvx2(column, inner, steps, key);
+#endif
+  for (; s < steps; ++s) column[s] = Mix64(key ^ inner[s]) >> 11;
+}
+
+/// The smallest h with h 2^-53 >= p, for p in [0, 1]: a uniform h 2^-53 is < p exactly when h is
+/// below it (p 2^53 is exact), so the walk compares integers.
+std::uint64_t UniformBitsFrom(double p) {
+  return static_cast<std::uint64_t>(std::ceil(std::ldexp(p, 53)));
 }
 
 bool Equal(double a, double b) {
@@ -65,23 +137,31 @@ RoamingWalk RoamingObject(const MarkovGraph& graph, const Eigen::VectorXd& pi, s
     double cum, dt;
     int loc, to;
   };
-  std::vector<std::vector<Out>> out(static_cast<std::size_t>(n));
+  // One flat table, node i's out-edges at [first[i], first[i + 1]): the walk below is a chain of
+  // dependent loads (node -> its edges -> the next node), so it keeps that chain short.
+  std::vector<std::size_t> first(static_cast<std::size_t>(n) + 1, 0);
+  for (const GraphEdge& e : graph.edges) ++first[static_cast<std::size_t>(e.from) + 1];
+  for (int i = 0; i < n; ++i)
+    first[static_cast<std::size_t>(i) + 1] += first[static_cast<std::size_t>(i)];
+  std::vector<Out> out(graph.edges.size(), Out{0.0, 0.0, 0, 0});
+  std::vector<std::size_t> fill(first.begin(), first.end() - 1);
+  std::vector<double> cum(static_cast<std::size_t>(n), 0.0);
   for (const GraphEdge& e : graph.edges) {
-    auto& o = out[static_cast<std::size_t>(e.from)];
-    const double cum = (o.empty() ? 0.0 : o.back().cum) + e.probability;
-    o.push_back({cum, e.length / graph.speed,
-                 n + edge_index[static_cast<std::size_t>(e.from * n + e.to)], e.to});
+    const auto from = static_cast<std::size_t>(e.from);
+    cum[from] += e.probability;
+    out[fill[from]++] = {cum[from], e.length / graph.speed,
+                         n + edge_index[static_cast<std::size_t>(e.from * n + e.to)], e.to};
   }
   const GraphEdge& front = graph.edges.front();  // every node has an out-edge (Validate)
   const Out none{0.0, front.length / graph.speed,
                  n + edge_index[static_cast<std::size_t>(front.from * n + front.to)], front.to};
   RoamingWalk w;
-  auto& path = w.path;
-  auto& edge_loc = w.edge_loc;
-  auto& node_time = w.node_time;
-  auto& edge_mid = w.edge_mid;
-  path.resize(steps + 1), edge_loc.resize(steps);
-  node_time.resize(steps + 1), edge_mid.resize(steps);
+  w.path.resize(steps + 1), w.edge_loc.resize(steps);
+  w.node_time.resize(steps + 1), w.edge_mid.resize(steps);
+  int* path = w.path.data();
+  int* edge_loc = w.edge_loc.data();
+  double* node_time = w.node_time.data();
+  double* edge_mid = w.edge_mid.data();
   double u = Uniform01(rng), acc = 0.0;
   int cur = n - 1;
   for (int i = 0; i < n; ++i) {
@@ -96,23 +176,28 @@ RoamingWalk RoamingObject(const MarkovGraph& graph, const Eigen::VectorXd& pi, s
     path[s] = cur;
     node_time[s] = t;
     u = Uniform01(rng);
-    const auto& o = out[static_cast<std::size_t>(cur)];
+    const std::size_t b = first[static_cast<std::size_t>(cur)],
+                      e = first[static_cast<std::size_t>(cur) + 1];
     // The first edge with u < cum, found without a data-dependent branch (u is random: a
     // branch on it is mispredicted about every other step).
-    std::size_t pick = o.size() - 1;
-    for (std::size_t j = o.size(); j-- > 0;) pick = u < o[j].cum ? j : pick;
-    const Out& e = o.empty() ? none : o[pick];
-    edge_loc[s] = e.loc;
-    edge_mid[s] = t + e.dt / 2.0;
-    t += e.dt;
-    cur = e.to;
+    std::size_t pick = e - 1;
+    for (std::size_t j = e; j-- > b;) pick = u < out[j].cum ? j : pick;
+    const Out& o = b == e ? none : out[pick];
+    edge_loc[s] = o.loc;
+    edge_mid[s] = t + o.dt / 2.0;
+    t += o.dt;
+    cur = o.to;
   }
+  path[steps] = cur;
+  node_time[steps] = t;
   return w;
 }
 
-/// Walks every configuration of `configs` over the same roaming object at once: the shared
-/// uniform of each (step, location) is drawn once per step for all of them, and each
-/// configuration still takes its sensors in its own order (its sums are those of a walk alone).
+/// Walks every configuration of `configs` over the same roaming object. What does not depend on
+/// the configuration is computed once per covered location: the shared uniform of each step, the
+/// steps the object is there and the age a detection there would have. Each sensor then counts
+/// its false alarms over every step (a branch-free pass) less those of the steps the object was
+/// there, and its misses and detections over those steps alone.
 std::vector<WalkMetrics> WalkConfigurations(std::vector<std::vector<Sensor>> configs,
                                             const RoamingWalk& walk, std::uint64_t key) {
   std::vector<int> locs;
@@ -124,42 +209,64 @@ std::vector<WalkMetrics> WalkConfigurations(std::vector<std::vector<Sensor>> con
     for (Sensor& q : c)
       q.slot = static_cast<std::size_t>(std::lower_bound(locs.begin(), locs.end(), q.loc) -
                                         locs.begin());
-  // The counts go straight into each configuration's metrics; the ages are summed beside them.
-  std::vector<WalkMetrics> out(configs.size());
-  std::vector<double> age(configs.size(), 0.0);
-  std::vector<double> u(locs.size());
-  for (std::size_t s = 0; s < walk.edge_loc.size(); ++s) {
-    const int node = walk.path[s], edge = walk.edge_loc[s];
-    for (std::size_t i = 0; i < locs.size(); ++i)
-      u[i] = SharedUniform(key, s, static_cast<std::uint64_t>(locs[i]));
-    for (std::size_t c = 0; c < configs.size(); ++c) {
-      WalkMetrics& w = out[c];
-      for (const Sensor& q : configs[c]) {
-        if (q.loc == node || q.loc == edge) {
-          ++w.passages;
-          if (u[q.slot] < q.miss) {
-            ++w.misses;
-          } else {
-            // Detected at this time; the detection waits for the agent's next revisit, which
-            // falls on the multiples of its deadline r = b (4.56).
-            const double t = q.loc == node ? walk.node_time[s] : walk.edge_mid[s];
-            age[c] += q.deadline * std::ceil(t / q.deadline) - t;
-            ++w.detections;
-          }
-        } else {
-          ++w.absent;
-          if (u[q.slot] >= 1.0 - q.false_alarm) ++w.false_alarms;
-        }
-      }
-    }
+  const std::size_t steps = walk.edge_loc.size();
+  // One column of steps per covered location.
+  std::vector<std::uint64_t> u(locs.size() * steps);
+  std::vector<std::uint64_t> scratch;
+  for (std::size_t i = 0; i < locs.size(); ++i) {
+    const auto loc = static_cast<std::uint64_t>(locs[i]);
+    FillUniformColumn(u.data() + i * steps, InnerColumn(loc, steps, scratch), steps, key);
   }
+  // The object's passages at each covered location: the step and its detection time.
+  struct Passage {
+    std::size_t step;
+    double time;
+  };
+  std::vector<std::vector<Passage>> passages(locs.size());
+  const int most = *std::max_element(walk.edge_loc.begin(), walk.edge_loc.end());
+  std::vector<int> slot_of(static_cast<std::size_t>(std::max(most, locs.back())) + 1, -1);
+  for (std::size_t i = 0; i < locs.size(); ++i)
+    slot_of[static_cast<std::size_t>(locs[i])] = static_cast<int>(i);
+  for (std::size_t s = 0; s < steps; ++s) {
+    if (const int i = slot_of[static_cast<std::size_t>(walk.path[s])]; i >= 0)
+      passages[static_cast<std::size_t>(i)].push_back({s, walk.node_time[s]});
+    if (const int i = slot_of[static_cast<std::size_t>(walk.edge_loc[s])]; i >= 0)
+      passages[static_cast<std::size_t>(i)].push_back({s, walk.edge_mid[s]});
+  }
+  std::vector<WalkMetrics> out(configs.size());
   for (std::size_t c = 0; c < configs.size(); ++c) {
     WalkMetrics& w = out[c];
+    double age = 0.0;
+    for (const Sensor& q : configs[c]) {
+      // A false alarm is a uniform >= 1 - P(false alarm), a miss one < P(miss).
+      const std::uint64_t* v = u.data() + q.slot * steps;
+      const std::uint64_t alarm = UniformBitsFrom(1.0 - q.false_alarm);
+      const std::uint64_t miss = UniformBitsFrom(q.miss);
+      std::uint64_t alarms = 0;
+      for (std::size_t s = 0; s < steps; ++s) alarms += v[s] >= alarm;
+      double sensor_age = 0.0;
+      for (const Passage& p : passages[q.slot]) {
+        const std::uint64_t x = v[p.step];
+        alarms -= x >= alarm;  // the object was there: not a false alarm
+        if (x < miss) {
+          ++w.misses;
+        } else {
+          // Detected at this time; the detection waits for the agent's next revisit, which
+          // falls on the multiples of its deadline r = b (4.56).
+          sensor_age += q.deadline * std::ceil(p.time / q.deadline) - p.time;
+          ++w.detections;
+        }
+      }
+      w.passages += passages[q.slot].size();
+      w.absent += steps - passages[q.slot].size();
+      w.false_alarms += alarms;
+      age += sensor_age;
+    }
     w.false_alarm_rate =
         w.absent ? static_cast<double>(w.false_alarms) / static_cast<double>(w.absent) : 0.0;
     w.miss_rate =
         w.passages ? static_cast<double>(w.misses) / static_cast<double>(w.passages) : 0.0;
-    w.mean_age = w.detections ? age[c] / static_cast<double>(w.detections) : 0.0;
+    w.mean_age = w.detections ? age / static_cast<double>(w.detections) : 0.0;
   }
   return out;
 }
@@ -223,8 +330,10 @@ StudyRun RunStudyInstance(const StudyConfig& config, std::uint64_t seed, std::ui
   const Objective objectives[3] = {Objective::kFisher, Objective::kMisclassification,
                                    Objective::kPenalty};
   for (std::size_t s = 0; s < 3; ++s) {
+    // One model for the three objectives: each evaluator copies the previous one's.
     problem.objective = objectives[s];
-    ev[s] = std::make_unique<PlacementEvaluator>(problem);
+    ev[s] = s == 0 ? std::make_unique<PlacementEvaluator>(problem)
+                   : std::make_unique<PlacementEvaluator>(*ev[s - 1], objectives[s]);
     out.placement[s] = Solve(*ev[s], {.max_ties_listed = 1}).assignment;
   }
   out.pair = {Compare(out.placement[0], out.placement[1]),

@@ -314,6 +314,57 @@ TEST(Solvers, ExhaustiveIsOptimalAndKOptFromGreedyUsuallyReachesIt) {
   EXPECT_GE(reached_k1, total / 2);
 }
 
+/// Every placement in lexicographic order, each costed with Cost(), under the exhaustive
+/// solver's rule (solver.h): least cost, ties by more Fisher information, then the first.
+PlacementResult EveryPlacement(const PlacementEvaluator& ev) {
+  const int g = ev.num_agents(), m = ev.num_locations();
+  PlacementResult best;
+  double info = 0.0;
+  std::vector<int> a(static_cast<std::size_t>(g), 0);
+  for (;;) {
+    bool repeats = false;
+    for (int j = 0; j < g; ++j)
+      for (int k = 0; k < j; ++k)
+        repeats = repeats || a[static_cast<std::size_t>(j)] == a[static_cast<std::size_t>(k)];
+    if (ev.problem().allow_colocation || !repeats) {
+      const double c = ev.Cost(a);
+      if (best.assignment.empty() || (c < best.cost && !ev.Tied(c, best.cost))) {
+        best.assignment = a, best.cost = c, best.tie_count = 1, info = ev.Information(a);
+      } else if (ev.Tied(c, best.cost)) {
+        ++best.tie_count;
+        const double i = ev.Information(a);
+        if (i > info && !ev.Tied(i, info)) best.assignment = a, best.cost = c, info = i;
+      }
+    }
+    int j = g - 1;
+    while (j >= 0 && ++a[static_cast<std::size_t>(j)] == m) a[static_cast<std::size_t>(j--)] = 0;
+    if (j < 0) return best;
+  }
+}
+
+TEST(Solvers, ExhaustiveSearchPrunesNothingThatCouldWin) {
+  // The search skips placements by bounds (the greedy placement's cost, the agents' least
+  // marginal costs): it must still return what costing every placement returns, ties included.
+  int instances = 0;
+  for (Objective o : {Objective::kFisher, Objective::kMisclassification, Objective::kPenalty}) {
+    for (std::uint64_t run = 0; run < 40; ++run) {
+      PlacementProblem p =
+          Random(3 + static_cast<int>(run % 2), 1 + static_cast<int>(run % 3),
+                 run % 2 ? Estimator::kMap : Estimator::kMle, o, run, run % 5 != 0);
+      if (run % 4 == 0) std::fill(p.variances.begin(), p.variances.end(), 10.0);  // mirror ties
+      const PlacementEvaluator ev(p);
+      const PlacementResult want = EveryPlacement(ev);
+      const PlacementResult got = Solve(ev, {});
+      ASSERT_EQ(got.status, SolveStatus::kOptimal);
+      EXPECT_EQ(got.assignment, want.assignment) << ObjectiveName(o) << " run " << run;
+      EXPECT_EQ(got.tie_count, want.tie_count) << ObjectiveName(o) << " run " << run;
+      EXPECT_EQ(got.cost, want.cost) << ObjectiveName(o) << " run " << run;
+      ++instances;
+    }
+  }
+  EXPECT_EQ(instances, 120);
+}
+
 TEST(Solvers, TiesAreReportedAndBrokenLexicographically) {
   PlacementProblem p = Random(3, 2, Estimator::kMap, Objective::kFisher, 1, false);
   p.variances = {10.0, 10.0};  // identical agents: every optimum has a mirror image
