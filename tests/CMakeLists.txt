@@ -119,6 +119,9 @@ endif()
 
 # The intruder of the security tests: a participant written only against the IDL types and Fast
 # DDS that reads every topic and forges samples (tests/dds/intruder.cc).
+if(TARGET vigil_test_dds AND TARGET vigil_bench_dds_floor)
+  add_dependencies(vigil_test_dds vigil_bench_dds_floor)  # tests/dds/floor_bench_test.cc
+endif()
 if(TARGET vigil_dds AND TARGET vigil_test_dds)
   add_executable(vigil_test_intruder dds/intruder.cc)
   target_link_libraries(vigil_test_intruder PRIVATE vigil_idl vigil_security

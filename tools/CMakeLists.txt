@@ -16,7 +16,7 @@ if(TARGET vigil_dds)
 endif()
 vigil_warnings(vigil)
 
-foreach(sub external_agent_example external_agent_cyclone)
+foreach(sub external_agent_example external_agent_cyclone bench_dds_floor)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt")
     add_subdirectory(${sub})
   endif()
