@@ -83,12 +83,21 @@
            100 ms, not the 3 s default (a lock-step step waits for it), nor 20 ms: a writer that
            writes every step always has a sample unacknowledged, so it sends a heartbeat every
            period to each reader, and each answers; at 51 processes 20 ms cost twice the CPU per
-           step (docs/measurements.md). -->
+           step (docs/measurements.md).
+           NACK suppression 100 ms, not the default 0: Fast DDS 2.9 restarts a reader's
+           suppression timer with every sample it sends, and a 0 ms timer has always expired, so
+           every write woke the writer's event thread (a third of a set's context switches). A
+           100 ms timer is still running at the next write. It delays the repair of a lost sample
+           by at most 100 ms more (a NACK for a sample sent less than 100 ms before is ignored). -->
       <times>
         <heartbeatPeriod>
           <sec>0</sec>
           <nanosec>100000000</nanosec>
         </heartbeatPeriod>
+        <nackSupressionDuration>
+          <sec>0</sec>
+          <nanosec>100000000</nanosec>
+        </nackSupressionDuration>
       </times>
     </data_writer>
     <data_reader profile_name="vigil_reader">

@@ -496,6 +496,11 @@ int Launch(const std::vector<std::string>& args) {
         cost_at_end = CostOf(children);
         cost_last_step = ck.step;
         cost_read = now;
+      } else if (ck.final && cost_last_step == cost_first_step && ck.step > cost_first_step + 1) {
+        // A run shorter than the 0.25 s between readings: read at the final Clock, which the
+        // members are only receiving now (the steps before it are done).
+        cost_at_end = CostOf(children);
+        cost_last_step = ck.step - 1;
       }
       if (ck.final) {
         final_reason = ck.end_reason;
