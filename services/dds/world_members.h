@@ -49,6 +49,7 @@ class WorldMembers {
     return b == bound_.end() ? "" : b->second.origin;
   }
   void Bind(const std::string& name, const ReadyNote& note) {
+    absorbed_ = 0;
     bound_[name] = note;
     origins_[note.origin] = Identity{name, std::numeric_limits<std::uint64_t>::max()};
   }
@@ -69,10 +70,18 @@ class WorldMembers {
   /// reported by the launcher or departures, which it keeps for ApplyLosses. Call under the
   /// transport lock (it calls nothing of Fast DDS); true when losses wait to be applied.
   bool Absorb(Received& rx, std::uint64_t step) {
-    if (const auto it = rx.by_step.find(step); it != rx.by_step.end())
-      for (const auto& e : it->second)
+    // It runs at every sample (DdsTransport::Wait's condition): each sample of the step is looked
+    // at once, not again at every later one (all of them again after a Bind, which may accept
+    // what arrived before it).
+    if (step != absorbed_step_) absorbed_step_ = step, absorbed_ = 0;
+    if (const auto it = rx.by_step.find(step); it != rx.by_step.end()) {
+      if (absorbed_ > it->second.size()) absorbed_ = 0;
+      for (; absorbed_ < it->second.size(); ++absorbed_) {
+        const auto& e = it->second[absorbed_];
         if (const auto* d = std::get_if<sim::StepDone>(&e.payload); d && Accepts(e))
           sched_.Report(*d);
+      }
+    }
     for (; notes_seen_ < rx.notes.size(); ++notes_seen_) {
       const auto& n = rx.notes[notes_seen_];
       if (n.run_id != run_id_ || n.event != kDiedEvent) continue;
@@ -150,6 +159,8 @@ class WorldMembers {
   std::set<std::string> retired_;
   std::map<std::string, Identity> origins_;  ///< every identity admitted, by origin
   std::size_t notes_seen_ = 0;
+  std::uint64_t absorbed_step_ = std::numeric_limits<std::uint64_t>::max();
+  std::size_t absorbed_ = 0;  ///< samples of absorbed_step_ already looked at
   std::vector<std::pair<std::string, std::string>> losses_;
 };
 
