@@ -162,7 +162,15 @@ class Member : public fdds::DataReaderListener {
         if (getppid() != parent) return 1;
         continue;
       }
-      if (final_) return 0;
+      if (final_) {
+        // Members leave one after another, 30 ms apart: when ~50 participants of simple
+        // discovery leave at once, Fast DDS 2.9.1 can abort on an assertion in the lease check
+        // of a record that another departure just cleared (PDP.cpp:1140; docs/runtime.md,
+        // "Teardown").
+        lock.unlock();
+        std::this_thread::sleep_for(std::chrono::milliseconds(30) * Index());
+        return 0;
+      }
       const std::uint64_t next = pending_;  // step + 1 of the latest Clock
       lock.unlock();
       Answer(next - 1);
@@ -170,6 +178,9 @@ class Member : public fdds::DataReaderListener {
       answered_ = next;
     }
   }
+
+  /// The member's number (its name is "member/N").
+  int Index() const { return std::stoi(o_.member.substr(o_.member.find('/') + 1)); }
 
   void on_data_available(fdds::DataReader* reader) override {
     vigil_idl::Clock c;
@@ -367,15 +378,20 @@ int RunSize(const Options& o, int processes, bool inline_answer) {
       std::fflush(stdout);
       world.Step(warm + o.steps, true);
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(500));
-  }
-  for (std::size_t i = 1; i < pids.size(); ++i) {
-    int status = 0;
-    for (int t = 0; t < 50 && waitpid(pids[i], &status, WNOHANG) == 0; ++t)
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    if (waitpid(pids[i], &status, WNOHANG) == 0) {
-      kill(pids[i], SIGKILL);
-      waitpid(pids[i], &status, 0);
+    // The members leave before the world does (a member that did not match is killed).
+    for (std::size_t i = 1; i < pids.size(); ++i) {
+      int status = 0;
+      for (int t = 0; t < 100 && waitpid(pids[i], &status, WNOHANG) == 0; ++t)
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      if (waitpid(pids[i], &status, WNOHANG) == 0) {
+        kill(pids[i], SIGKILL);
+        waitpid(pids[i], &status, 0);
+      }
+      if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+        std::fprintf(stderr, "%d processes: member/%zu ended badly (status %d)\n", processes, i,
+                     status);
+        rc = 1;
+      }
     }
   }
   return rc;
