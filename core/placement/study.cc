@@ -21,7 +21,7 @@ double PositiveUniform(Rng& rng, double hi) { return hi * (1.0 - Uniform01(rng))
 /// three configurations share these numbers (common random numbers), so two configurations that
 /// cover a location with the same combined sensor classify every passage there identically.
 ///
-/// The key-independent half, Mix64((step << 16) ^ loc), for s < steps: the
+/// InnerColumn gives the key-independent half, Mix64((s << 16) ^ loc) for s < steps. It is the
 /// same in every run of a study, so each thread keeps the columns it has made (walks of up to
 /// 4096 steps; longer ones are made each time in `scratch`).
 const std::uint64_t* InnerColumn(std::uint64_t loc, std::size_t steps,

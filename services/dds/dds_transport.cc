@@ -36,6 +36,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "services/dds/guid_text.h"
 #include "vigilPubSubTypes.h"
 
 namespace vigil::ddsbus {
@@ -142,37 +143,10 @@ struct DdsTransport::Impl {
 
 namespace {
 
-// Fast DDS prints GUIDs through an ostream (with its locale set-up: a fifth of the world's CPU
-// when every sample's writer was printed), so each thread keeps the texts it has made, by bytes.
-template <typename Id, std::size_t N>
-const std::string& CachedText(const Id& id, const std::array<std::uint8_t, N>& bytes) {
-  thread_local std::map<std::array<std::uint8_t, N>, std::string> texts;
-  auto it = texts.find(bytes);
-  if (it == texts.end()) {
-    std::ostringstream os;
-    os << id;
-    it = texts.emplace(bytes, os.str()).first;
-  }
-  return it->second;
-}
-
-const std::string& PrefixText(const eprosima::fastrtps::rtps::GuidPrefix_t& p) {
-  std::array<std::uint8_t, 12> bytes{};
-  std::copy(std::begin(p.value), std::end(p.value), bytes.begin());
-  return CachedText(p, bytes);
-}
-
 std::string OriginOf(const eprosima::fastrtps::rtps::InstanceHandle_t& handle);
 
 // The writer's participant (the publication handle is the writer's GUID).
 std::string OriginOf(const fdds::SampleInfo& info) { return OriginOf(info.publication_handle); }
-
-const std::string& GuidText(const eprosima::fastrtps::rtps::GUID_t& guid) {
-  std::array<std::uint8_t, 16> bytes{};
-  std::copy(std::begin(guid.guidPrefix.value), std::end(guid.guidPrefix.value), bytes.begin());
-  std::copy(std::begin(guid.entityId.value), std::end(guid.entityId.value), bytes.begin() + 12);
-  return CachedText(guid, bytes);
-}
 
 // The writer itself (its whole GUID), the key of DdsTransport::Impl::writer_partition.
 std::string WriterOf(const fdds::SampleInfo& info) {

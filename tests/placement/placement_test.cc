@@ -385,6 +385,89 @@ TEST(Solvers, StopConditionEndsExhaustiveSearch) {
   EXPECT_LT(r.stats.nodes_expanded, 4096u);
 }
 
+/// The walk of Table 4.3 done step by step, as the seed describes it (§4.6.2), with the study's
+/// random numbers: the roaming object's node and edge drawn from MakeRng(seed, 0), each covered
+/// location classifying each step with the uniform of (key, step, location).
+WalkMetrics DirectWalk(const PlacementEvaluator& ev, const std::vector<int>& placement, int steps,
+                       std::uint64_t seed) {
+  const MarkovGraph& g = ev.problem().graph;
+  const int n = g.num_nodes;
+  const std::vector<double> recurrence = LocationRecurrenceTimes(g);
+  const std::uint64_t key = DeriveSeed(seed, 1) ^ 0x5bd1e9955bd1e995ULL;
+  Rng rng = MakeRng(seed, 0);
+  double u = Uniform01(rng), acc = 0.0;
+  int cur = n - 1;
+  for (int i = 0; i < n; ++i) {
+    acc += ev.stationary()(i);
+    if (u < acc) {
+      cur = i;
+      break;
+    }
+  }
+  WalkMetrics w;
+  double age = 0.0, t = 0.0;
+  for (int s = 0; s < steps; ++s) {
+    u = Uniform01(rng);
+    std::size_t pick = g.edges.size();
+    double cum = 0.0;
+    for (std::size_t k = 0; k < g.edges.size(); ++k) {
+      if (g.edges[k].from != cur) continue;
+      cum += g.edges[k].probability;
+      pick = k;  // the last out-edge when the sum rounds below u
+      if (u < cum) break;
+    }
+    const GraphEdge& e = g.edges[pick];
+    const int edge = n + static_cast<int>(pick);
+    const double dt = e.length / g.speed;
+    for (const auto& [loc, mask] : ev.Covered(placement)) {
+      const ErrorRates r = ev.Errors(loc, mask);
+      const auto h = Mix64(key ^ Mix64((static_cast<std::uint64_t>(s) << 16) ^
+                                       static_cast<std::uint64_t>(loc))) >>
+                     11;
+      const double v = static_cast<double>(h) * 0x1.0p-53;
+      if (loc == cur || loc == edge) {
+        ++w.passages;
+        if (v < r.miss) {
+          ++w.misses;
+        } else {
+          const double at = loc == cur ? t : t + dt / 2.0;
+          const double d = recurrence[static_cast<std::size_t>(loc)];
+          age += d * std::ceil(at / d) - at;
+          ++w.detections;
+        }
+      } else {
+        ++w.absent;
+        if (v >= 1.0 - r.false_alarm) ++w.false_alarms;
+      }
+    }
+    t += dt;
+    cur = e.to;
+  }
+  w.mean_age = w.detections ? age / static_cast<double>(w.detections) : 0.0;
+  return w;
+}
+
+TEST(Study, TheWalkCountsWhatAStepByStepWalkCounts) {
+  // The study walks a column of uniforms per covered location (four at a time where the CPU has
+  // AVX2) and counts at the object's passages: the counts must be those of the direct walk.
+  for (std::uint64_t run = 0; run < 12; ++run) {
+    const PlacementProblem p =
+        Random(3 + static_cast<int>(run % 2), 1 + static_cast<int>(run % 3),
+               run % 2 ? Estimator::kMap : Estimator::kMle, Objective::kPenalty, run);
+    const PlacementEvaluator ev(p);
+    const auto placement = Solve(ev, {}).assignment;
+    const WalkMetrics got = WalkPlacement(ev, placement, 2001, 40 + run);
+    const WalkMetrics want = DirectWalk(ev, placement, 2001, 40 + run);
+    EXPECT_EQ(got.passages, want.passages) << "run " << run;
+    EXPECT_EQ(got.misses, want.misses) << "run " << run;
+    EXPECT_EQ(got.detections, want.detections) << "run " << run;
+    EXPECT_EQ(got.absent, want.absent) << "run " << run;
+    EXPECT_EQ(got.false_alarms, want.false_alarms) << "run " << run;
+    EXPECT_GT(got.passages, 0u) << "run " << run;
+    EXPECT_NEAR(got.mean_age, want.mean_age, 1e-9 * std::max(1.0, want.mean_age)) << "run " << run;
+  }
+}
+
 TEST(Study, RowsDoNotDependOnThreadingOrder) {
   StudyConfig c;
   c.nodes = 3;
