@@ -125,9 +125,17 @@ ErrorRates ClassifierErrors(double rho, double w, double var) {
   return {Phi((beta - w) / sigma), Phi(-beta / sigma)};
 }
 
+namespace {
+
+/// (4.35) from the classifier's error rates at prior ρ.
+double MisclassificationOf(double rho, const ErrorRates& e) {
+  return rho * e.miss + (1.0 - rho) * e.false_alarm;
+}
+
+}  // namespace
+
 double MisclassificationProbability(double rho, double w, double var) {
-  const ErrorRates e = ClassifierErrors(rho, w, var);
-  return rho * e.miss + (1.0 - rho) * e.false_alarm;  // (4.35)
+  return MisclassificationOf(rho, ClassifierErrors(rho, w, var));
 }
 
 PlacementEvaluator::PlacementEvaluator(const PlacementProblem& problem) : problem_(problem) {
@@ -224,10 +232,8 @@ double PlacementEvaluator::ComputeTerm(int l, std::uint32_t mask) const {
   switch (problem_.objective) {
     case Objective::kFisher:
       return -rho / var_[mask];  // (4.33) with the combined sensor
-    case Objective::kMisclassification: {
-      const ErrorRates e = Errors(l, mask);  // (4.35), as MisclassificationProbability
-      return rho * e.miss + (1.0 - rho) * e.false_alarm - rho;
-    }
+    case Objective::kMisclassification:
+      return MisclassificationOf(rho, Errors(l, mask)) - rho;
     case Objective::kPenalty: {
       const ErrorRates e = Errors(l, mask);
       return e.miss + e.false_alarm;  // the error factor of (4.40)/(4.41)
