@@ -168,6 +168,37 @@ void PublishAll(DdsTransport& tr, const sim::ProcessHost& host,
   }
 }
 
+sim::StepContext ContextOf(const sim::Clock& clock, const sim::MissionSpec& spec) {
+  sim::StepContext ctx{clock.step, clock.time, spec.runtime.step, clock.final, clock.end_reason};
+  ctx.dropped = clock.dropped;
+  ctx.joined = clock.joined;
+  ctx.resume = clock.resume;
+  return ctx;
+}
+
+// A member's step: its outputs, then its StepDone. Writers publish synchronously: write() has
+// handed a sample to every matched reader's transport before it returns, so a member whose
+// StepDone reached the world has delivered its samples of the step (docs/runtime.md, "The loss
+// rule").
+void MemberStep(DdsTransport& tr, sim::ProcessHost& host, const sim::StepContext& ctx,
+                const std::vector<sim::Envelope>& inbox) {
+  auto out = host.Step(ctx, inbox);
+  sim::Envelope done = out.back();
+  out.pop_back();
+  PublishAll(tr, host, out);
+  PublishAll(tr, host, {done});
+}
+
+// The accepted Clock of `step` in the store, or null.
+const sim::Clock* ClockOf(const Received& rx, std::uint64_t step, const Accept& accept) {
+  const auto it = rx.by_step.find(step);
+  if (it == rx.by_step.end()) return nullptr;
+  for (const auto& e : it->second)
+    if (const auto* c = std::get_if<sim::Clock>(&e.payload); c && c->step == step && accept(e))
+      return c;
+  return nullptr;
+}
+
 // Logs "error: ..." (the process log names the participant) and returns the exit code.
 int Fail(const std::string& what, int code) {
   spdlog::error("{}", what);
@@ -581,6 +612,26 @@ int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const Proce
   std::size_t notes_at_take = 0;  // vigil/Control notes in the store when the last inbox was taken
   bool started = false;
   const double clock_timeout = 3 * spec.runtime.step_timeout + 10;
+  // The steady state's step (listener_steps.h): our Clock is in, drops nobody of us, is not the
+  // final one, and every sample it announces is in; no join answer is due and the world is
+  // there. Anything else is left to the loop below. Under the transport's lock.
+  std::uint64_t listener_steps = 0;
+  const StepOffer<Received> steady = [&](Received& rx) -> std::function<void()> {
+    if (next == 0 || rx.gone.count(world_origin) || answers.Due(*tr, rx)) return {};
+    const sim::Clock* c = ClockOf(rx, next, accept);
+    if (c == nullptr || c->final || c->free_running ||
+        std::binary_search(c->dropped.begin(), c->dropped.end(), self) ||
+        !ShortOf(rx, next - 1, host, *c, accept).empty())
+      return {};
+    auto ctx = ContextOf(*c, spec);
+    auto inbox = TakeUpTo(rx, next - 1, host, c, accept);
+    notes_at_take = rx.notes.size();
+    ++next;
+    ++listener_steps;
+    return [&tr, &host, ctx = std::move(ctx), inbox = std::move(inbox)] {
+      MemberStep(*tr, host, ctx, inbox);
+    };
+  };
   for (;;) {
     sim::Clock clock;
     std::string world_gone;
@@ -613,11 +664,14 @@ int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const Proce
       return !world_gone.empty();
     };
     // Waits up to `seconds` for our Clock (or the world's departure), answering the world's join
-    // handshake meanwhile.
+    // handshake meanwhile. Once started, the steps whose Clock and inbox are complete are taken
+    // meanwhile by the listener thread where their last sample arrives (`steady`); `seconds` then
+    // counts from the last one.
     const auto wait_for_clock = [&](double seconds) {
-      const auto until = SteadyClock::now() + std::chrono::duration<double>(seconds);
+      auto until = SteadyClock::now() + std::chrono::duration<double>(seconds);
       for (;;) {
         bool due = false, found = false;
+        const auto before = listener_steps;
         tr->Wait(
             [&](Received& rx) {
               due = answers.Due(*tr, rx);
@@ -625,7 +679,9 @@ int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const Proce
               return due || found;
             },
             std::max(0.0, std::chrono::duration<double>(until - SteadyClock::now()).count()),
-            &g_stop);
+            &g_stop, started ? &steady : nullptr);
+        if (listener_steps != before)
+          until = SteadyClock::now() + std::chrono::duration<double>(seconds);
         if (due) answers.Send(*tr);
         if (found || g_stop || SteadyClock::now() >= until) return found;
       }
@@ -687,18 +743,7 @@ int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const Proce
       if (!consume) inbox.clear();
       notes_at_take = rx.notes.size();
     });
-    sim::StepContext ctx{next, clock.time, spec.runtime.step, clock.final, clock.end_reason};
-    ctx.dropped = clock.dropped;
-    ctx.joined = clock.joined;
-    ctx.resume = clock.resume;
-    auto out = host.Step(ctx, inbox);
-    // The StepDone goes last. Writers publish synchronously: write() has handed a sample to every
-    // matched reader's transport before it returns, so a member whose StepDone reached the world
-    // has delivered its samples of the step (docs/runtime.md, "The loss rule").
-    sim::Envelope done = out.back();
-    out.pop_back();
-    PublishAll(*tr, host, out);
-    PublishAll(*tr, host, {done});
+    MemberStep(*tr, host, ContextOf(clock, spec), inbox);
     if (clock.final) {
       // The launcher of a host without the world reads the verdict here when its own Clock
       // reader missed the final Clock (EndReasonInLog).

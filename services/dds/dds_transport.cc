@@ -55,6 +55,7 @@ struct DdsTransport::Impl {
   /// each stored sample, and whether it held: the waiting thread is woken only then.
   const std::function<bool(Received&)>* waiter = nullptr;
   bool waiter_ready = false;
+  ListenerSteps<Received> steps;  ///< the steps offered by the Wait in progress
   std::array<std::atomic<int>, sim::kTopicCount> matched_readers{};  ///< per topic, of our writer
   std::array<std::atomic<int>, sim::kTopicCount> matched_writers{};  ///< per topic, of our reader
   std::string self;
@@ -106,10 +107,24 @@ struct DdsTransport::Impl {
     return false;
   }
 
+  /// After a sample was stored (under `lock`): takes the steps offered, then evaluates the
+  /// waiter. True when the waiting thread must be woken.
+  bool AfterStore(std::unique_lock<std::mutex>& lock) {
+    const auto taken = steps.taken();
+    // Another thread is running a step: it looks at the waiter when it is done.
+    if (!steps.TakeAll(lock, rx)) return false;
+    if (steps.failed()) return true;
+    if (waiter == nullptr) return true;
+    // A step taken changed the caller's state: what the waiter saw before no longer holds.
+    if (steps.taken() != taken) waiter_ready = false;
+    if (!waiter_ready) waiter_ready = (*waiter)(rx);
+    return waiter_ready;
+  }
+
   void Push(sim::Envelope e, std::string origin, const std::string& writer) {
     bool wake = true;
     {
-      std::lock_guard<std::mutex> lock(mu);
+      std::unique_lock<std::mutex> lock(mu);
       if (origin == own_origin) return;
       if (!Admit(writer, e.source, SourceDisagreement(e))) return;
       e.rx_wall_ns = sim::WallNanos();
@@ -119,10 +134,7 @@ struct DdsTransport::Impl {
       } else if (e.step >= rx.floor) {
         rx.by_step[e.step].push_back(std::move(e));
       }
-      if (waiter != nullptr) {
-        if (!waiter_ready) waiter_ready = (*waiter)(rx);
-        wake = waiter_ready;
-      }
+      wake = AfterStore(lock);
     }
     if (wake) cv.notify_all();
   }
@@ -690,12 +702,16 @@ void DdsTransport::Publish(const sim::Envelope& e) {
 }
 
 void DdsTransport::Loopback(const sim::Envelope& e) {
+  bool wake = false;
   {
-    std::lock_guard<std::mutex> lock(impl_->mu);
+    std::unique_lock<std::mutex> lock(impl_->mu);
     impl_->rx.by_step[e.step].push_back(e);
     impl_->rx.by_step[e.step].back().origin = impl_->own_origin;
+    // Within a step (the caller's own thread or a listener's, ListenerSteps::busy) the thread
+    // that runs it looks at the waiter afterwards.
+    if (!impl_->steps.busy()) wake = impl_->AfterStore(lock);
   }
-  impl_->cv.notify_all();
+  if (wake) impl_->cv.notify_all();
 }
 
 std::string DdsTransport::Incompatible(const Received& rx) const {
@@ -746,21 +762,39 @@ void DdsTransport::Flush(double seconds) {
 }
 
 bool DdsTransport::Wait(const std::function<bool(Received&)>& ready, double seconds,
-                        const std::atomic<bool>* stop) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+                        const std::atomic<bool>* stop, const StepOffer<Received>* offer) {
+  const auto span = std::chrono::duration<double>(seconds);
+  auto deadline = std::chrono::steady_clock::now() + span;
   std::unique_lock<std::mutex> lock(impl_->mu);
   Impl& impl = *impl_;
-  // The listeners evaluate `ready` only while this thread sleeps in wait_for (it holds the lock
-  // otherwise), so the two never run it at once; a true result is not evaluated again.
+  // The listeners evaluate `ready` (and the offer) only while this thread sleeps in wait_for (it
+  // holds the lock otherwise) and no step runs, so no two threads run them at once; a true
+  // result is not evaluated again unless a step was taken since.
   const auto done = [&](bool result) {
     impl.waiter = nullptr;
     impl.waiter_ready = false;
+    impl.steps.Install(nullptr);
     return result;
   };
+  impl.steps.Install(offer);
+  std::uint64_t taken = impl.steps.taken();
   for (;;) {
-    if (impl.waiter_ready || ready(impl.rx)) return done(true);
-    if ((stop != nullptr && *stop) || std::chrono::steady_clock::now() >= deadline)
-      return done(false);
+    // While a listener runs a step, the caller's state is that thread's: wait until it is done.
+    if (!impl.steps.busy()) {
+      impl.steps.TakeAll(lock, impl.rx);  // a step that arrived before this thread waited
+      if (const auto error = impl.steps.TakeError()) {
+        done(false);
+        std::rethrow_exception(error);
+      }
+      if (impl.steps.taken() != taken) {
+        taken = impl.steps.taken();
+        impl.waiter_ready = false;
+        deadline = std::chrono::steady_clock::now() + span;
+      }
+      if (impl.waiter_ready || ready(impl.rx)) return done(true);
+      if ((stop != nullptr && *stop) || std::chrono::steady_clock::now() >= deadline)
+        return done(false);
+    }
     impl.waiter = &ready;
     impl.cv.wait_for(lock, std::chrono::milliseconds(20));
   }

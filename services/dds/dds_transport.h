@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "services/dds/idl_convert.h"
+#include "services/dds/listener_steps.h"
 #include "sim/envelope.h"
 #include "sim/mission_spec.h"
 
@@ -135,8 +136,14 @@ class DdsTransport {
   /// no wake-up of the waiting thread (docs/runtime.md, "Cost and scale"). So `ready` must not
   /// call into Fast DDS (the transport thread holds Fast DDS's reader lock), only read the store,
   /// the matched counts and its own captures.
+  ///
+  /// `offer`: steps the listener threads may take themselves while the caller waits
+  /// (listener_steps.h): after storing a sample, a listener asks the offer first and runs the
+  /// step it grants, and only then evaluates `ready`; the caller's thread asks it too before it
+  /// sleeps. With an offer, `seconds` counts from the last step taken. A step that throws ends
+  /// the wait: the exception is rethrown here.
   bool Wait(const std::function<bool(Received&)>& ready, double seconds,
-            const std::atomic<bool>* stop = nullptr);
+            const std::atomic<bool>* stop = nullptr, const StepOffer<Received>* offer = nullptr);
   /// Leaves the domain: deletes the participant in a thread of its own and waits at most
   /// `seconds`. False when that did not finish: Fast DDS 2.9.1 can deadlock there in a secure set
   /// (SecurityManager::remove_participant against remove_writer; seen as a world that never exited
