@@ -153,6 +153,14 @@ Lockstep::Lockstep(const MissionSpec& spec) : spec_(spec), plan_(PlanProcesses(s
   }
   for (const auto& f : spec.runtime.faults)
     if (f.kind == FaultKind::kStart) members_[f.participant] = MemberState::kAbsent;
+  CountActive();
+}
+
+void Lockstep::CountActive() {
+  active_ =
+      static_cast<std::size_t>(std::count_if(members_.begin(), members_.end(), [](const auto& m) {
+        return m.second == MemberState::kActive;
+      }));
 }
 
 bool Lockstep::IsActive(const std::string& name) const {
@@ -215,6 +223,7 @@ Clock Lockstep::OpenStep(std::optional<EndReason> end) {
   ++counts_[static_cast<int>(Topic::kClock)];
   done_.clear();
   lost_now_.clear();
+  CountActive();
   for (const auto& n : CrashesNow()) Lose(n, "fault: crash at step " + std::to_string(step_));
   return c;
 }
@@ -266,10 +275,9 @@ void Lockstep::Lose(const std::string& name, const std::string& why) {
 }
 
 bool Lockstep::Complete() const {
-  if (logger_missing_) return false;
-  for (const auto& [name, st] : members_)
-    if (st == MemberState::kActive && !lost_now_.count(name) && !done_.count(name)) return false;
-  return true;
+  // done_ holds active members not lost in the open step only (Report, Lose), and lost_now_
+  // active members only (Lose): so the counts decide. The world asks at every sample it stores.
+  return !logger_missing_ && done_.size() + lost_now_.size() == active_;
 }
 
 std::vector<std::string> Lockstep::Pending() const {

@@ -116,10 +116,13 @@ class Lockstep {
   const std::vector<std::string>& LossLog() const { return loss_log_; }
 
  private:
+  void CountActive();
+
   const MissionSpec& spec_;
   std::vector<ProcessSpec> plan_;
   std::string logger_;
   std::map<std::string, MemberState> members_;
+  std::size_t active_ = 0;  ///< members_ in kActive (CountActive, after every change of members_)
   std::set<std::string> join_requests_;
   std::uint64_t step_ = 0;
   bool opened_ = false;

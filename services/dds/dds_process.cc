@@ -337,6 +337,69 @@ int RunWorld(const ProcessOptions& o, std::unique_ptr<DdsTransport>* holder) {
   bool opened = false;
   std::uint64_t k = 0;
   std::size_t notes_at_take = 0;  // vigil/Control notes in the store when the last inbox was taken
+  const Accept accept = [&](const sim::Envelope& e) { return members.Accepts(e); };
+  SteadyClock::time_point opened_at{}, logger_missing_since{};
+  const auto publish_clock = [&](const sim::Clock& clock) {
+    sim::Clock stamped = clock;
+    stamped.free_running = free_running;
+    tr->Publish(host.StampClock(stamped));
+  };
+  // The world's own step in the open step `clock`, on the inbox of the step before.
+  const auto world_step = [&](const sim::Clock& clock, const std::vector<sim::Envelope>& inbox) {
+    sched.ObserveInbox(inbox);
+    const auto out = host.Step(ContextOf(clock, spec), inbox);
+    PublishAll(*tr, host, out);
+    sched.AddWorldOutputs(out);
+  };
+  // The steady state's step boundary (listener_steps.h), taken by the listener thread that
+  // stores the last StepDone: every active member reported, no loss, join, crash or end is due.
+  // It opens the next step, publishes its Clock and, when the inbox that Clock announces is in,
+  // takes the world's step; otherwise it hands that step over to the loop below (`handed`).
+  std::optional<sim::Clock> handed;
+  const StepOffer<Received> steady = [&](Received& rx) -> std::function<void()> {
+    if (handed || g_stop || k + 1 > last || members.Absorb(rx, k) || !sched.Complete() ||
+        !sched.JoinsDue().empty() || !sched.JoinRequests().empty() ||
+        std::any_of(spec.runtime.faults.begin(), spec.runtime.faults.end(),
+                    [&](const sim::FaultSpec& f) {
+                      return f.step == k + 1 && f.kind == sim::FaultKind::kCrash;
+                    }))
+      return {};
+    return [&] {
+      const sim::Clock clock = sched.OpenStep(std::nullopt);
+      k = clock.step;
+      opened_at = SteadyClock::now();
+      logger_missing_since = {};
+      publish_clock(clock);
+      std::vector<sim::Envelope> inbox;
+      bool complete = false;
+      tr->With([&](Received& rx2) {
+        complete = ShortOf(rx2, k - 1, host, clock, accept).empty();
+        if (!complete) return;
+        inbox = TakeUpTo(rx2, k - 1, host, &clock, accept);
+        notes_at_take = rx2.notes.size();
+      });
+      if (complete)
+        world_step(clock, inbox);
+      else
+        handed = clock;
+    };
+  };
+  // The world's step of the open step `clock` on the lock-step thread: waits for its inbox.
+  const auto step_here = [&](const sim::Clock& clock) {
+    std::vector<sim::Envelope> inbox;
+    if (clock.step > 0) {
+      if (!free_running) {
+        bool timed_out = false;
+        WaitForStep(*tr, clock.step - 1, host, clock, accept, spec.runtime.step_timeout,
+                    notes_at_take, &timed_out);
+      }
+      tr->With([&](Received& rx) {
+        inbox = TakeUpTo(rx, clock.step - 1, host, free_running ? nullptr : &clock, accept);
+        notes_at_take = rx.notes.size();
+      });
+    }
+    world_step(clock, inbox);
+  };
   for (;;) {
     // Scheduled joins: hold the boundary until each is back (vigil launch starts it).
     // The launcher restarts the process when it sees the Clock before; the "awaited" note
@@ -372,48 +435,33 @@ int RunWorld(const ProcessOptions& o, std::unique_ptr<DdsTransport>* holder) {
     k = clock.step;
     opened = true;
     for (const auto& n : sched.CrashesNow()) members.Crashed(n);
-    sim::Clock stamped = clock;
-    stamped.free_running = free_running;
-    tr->Publish(host.StampClock(stamped));
+    publish_clock(clock);
     if (clock.final) break;
-    sim::StepContext ctx{k, clock.time, spec.runtime.step, false, ""};
-    ctx.dropped = clock.dropped;
-    ctx.joined = clock.joined;
-    ctx.resume = clock.resume;
-    const Accept accept = [&](const sim::Envelope& e) { return members.Accepts(e); };
-    std::vector<sim::Envelope> inbox;
-    if (k > 0) {
-      if (!free_running) {
-        bool timed_out = false;
-        WaitForStep(*tr, k - 1, host, clock, accept, spec.runtime.step_timeout, notes_at_take,
-                    &timed_out);
-      }
-      tr->With([&](Received& rx) {
-        inbox = TakeUpTo(rx, k - 1, host, free_running ? nullptr : &clock, accept);
-        notes_at_take = rx.notes.size();
-      });
-    }
-    sched.ObserveInbox(inbox);
-    const auto out = host.Step(ctx, inbox);
-    PublishAll(*tr, host, out);
-    sched.AddWorldOutputs(out);
+    step_here(clock);
     if (free_running) {
       std::this_thread::sleep_until(
           start + std::chrono::duration<double>(static_cast<double>(k + 1) / o.rate_hz));
       continue;
     }
-    // Every active member's StepDone{k}; losses are decided here, by the scheduler's rule.
-    const auto opened_at = SteadyClock::now();
-    SteadyClock::time_point logger_missing_since{};
+    // Every active member's StepDone{k}; losses are decided here, by the scheduler's rule. While
+    // nothing but StepDones happens, the listener threads take the step boundaries (`steady`).
+    opened_at = SteadyClock::now();
+    logger_missing_since = {};
     for (;;) {
       bool complete = false;
       tr->Wait(
           [&](Received& rx) {
+            if (handed) return true;
             const bool losses = members.Absorb(rx, k);
             complete = sched.Complete();
             return complete || losses;
           },
-          0.05, &g_stop);
+          0.05, &g_stop, &steady);
+      if (handed) {
+        const sim::Clock open = *std::exchange(handed, std::nullopt);
+        step_here(open);
+        continue;
+      }
       members.ApplyLosses();
       complete = sched.Complete();
       if (complete || g_stop) break;

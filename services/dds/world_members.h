@@ -11,6 +11,7 @@
 #include <map>
 #include <set>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -50,6 +51,7 @@ class WorldMembers {
   }
   void Bind(const std::string& name, const ReadyNote& note) {
     absorbed_ = 0;
+    ++changes_;
     bound_[name] = note;
     origins_[note.origin] = Identity{name, std::numeric_limits<std::uint64_t>::max()};
   }
@@ -95,6 +97,12 @@ class WorldMembers {
     for (const auto& [name, b] : bound_)
       if (const auto g = rx.gone.find(b.origin); g != rx.gone.end())
         losses_.emplace_back(name, g->second);
+    // Returns: only a new ready announcement, a new step or a loss can change what this finds,
+    // so it looks once per step, not at every sample (quadratic in the members at 51 processes).
+    const auto returns_key = std::make_tuple(rx.ready_count, step, sched_.LossLog().size(),
+                                             sched_.LoggerMissing(), changes_);
+    if (returns_key == returns_seen_) return !losses_.empty();
+    returns_seen_ = returns_key;
     for (const auto& p : sched_.plan())
       if (p.role != sim::Role::kWorld &&
           (!sched_.IsActive(p.name) || (p.role == sim::Role::kLogger && sched_.LoggerMissing())) &&
@@ -143,6 +151,7 @@ class WorldMembers {
   void Retire(const std::string& name) {
     const auto b = bound_.find(name);
     if (b == bound_.end()) return;
+    ++changes_;
     retired_.insert(b->second.origin);
     origins_[b->second.origin].until = sched_.step();
     bound_.erase(b);
@@ -162,6 +171,11 @@ class WorldMembers {
   std::uint64_t absorbed_step_ = std::numeric_limits<std::uint64_t>::max();
   std::size_t absorbed_ = 0;  ///< samples of absorbed_step_ already looked at
   std::vector<std::pair<std::string, std::string>> losses_;
+  std::uint64_t changes_ = 0;  ///< Binds and Retires so far
+  /// What the last look for returns saw (Absorb): ready announcements, step, losses, whether the
+  /// logger was missing, changes_.
+  std::tuple<std::uint64_t, std::uint64_t, std::size_t, bool, std::uint64_t> returns_seen_{
+      ~std::uint64_t{0}, 0, 0, false, 0};
 };
 
 }  // namespace vigil::ddsbus
