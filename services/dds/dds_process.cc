@@ -596,6 +596,15 @@ int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const Proce
   }
   sim::ProcessHost host(self, false, sim::MakeComponents(*me, spec, writer.get()));
   const auto ep = EndpointsOf(*me, spec);
+  const auto expected = ExpectedEndpoints(plan, spec, o.external);
+  // A topic we write and read (an agent's AgentState): read only the other writers' partitions.
+  for (const auto t : ep.subs)
+    if (Has(ep.pubs, t)) {
+      std::vector<std::string> others;
+      for (const auto& [name, e] : expected)
+        if (name != self && Has(e.pubs, t)) others.push_back(name);
+      tr->ReadOnlyFrom(t, others);
+    }
   tr->CreateEndpoints(ep.pubs, ep.subs);
   tr->CreateControl(false, true);                            // losses and joins
   tr->CreateControl(true, false, ControlChannel::kReplies);  // join answers (join_handshake.h)
@@ -603,7 +612,6 @@ int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const Proce
   // members still in the run, so it waits for the world alone; the world's join handshake then
   // holds the step that admits it until it and every active member have matched each other. A
   // resumed logger reads transient-local: what it misses while matching, writers keep for it.
-  const auto expected = ExpectedEndpoints(plan, spec, o.external);
   std::set<std::string> present{self, "world"};
   if (!o.join)
     for (const auto& p : plan) present.insert(p.name);

@@ -79,6 +79,8 @@ struct DdsTransport::Impl {
   std::array<fdds::DataReader*, 2> control_reader{};
   std::unique_ptr<fdds::DomainParticipantListener> participant_listener;
   std::string reader_profile = "vigil_reader";
+  /// Readers that take only some partitions (ReadOnlyFrom), each with a subscriber of its own.
+  std::map<int, std::vector<std::string>> reader_partitions;
   /// The partition each remote writer publishes in, by writer GUID, from discovery (which runs
   /// before the writer is matched, so before its first sample). Under DDS Security a
   /// participant's permissions allow one partition, its own name: so a sample's source stamp is
@@ -684,14 +686,29 @@ void DdsTransport::CreateEndpoints(const std::vector<sim::Topic>& pubs,
     const int i = static_cast<int>(t);
     if (impl_->readers.count(i)) continue;
     auto l = ListenerOf(impl_.get(), t);
-    impl_->readers[i] = impl_->subscriber->create_datareader_with_profile(
-        impl_->topics[i], impl_->reader_profile, l.get());
+    fdds::Subscriber* subscriber = impl_->subscriber;
+    if (const auto only = impl_->reader_partitions.find(i);
+        only != impl_->reader_partitions.end()) {
+      fdds::SubscriberQos qos = fdds::SUBSCRIBER_QOS_DEFAULT;
+      for (const auto& n : only->second) qos.partition().push_back(n.c_str());
+      if (only->second.empty()) qos.partition().push_back("(none)");  // no other writer
+      subscriber = impl_->participant->create_subscriber(qos);
+      if (subscriber == nullptr)
+        throw std::runtime_error(std::string("cannot read ") + sim::TopicName(t) +
+                                 " from the partitions of its other writers");
+    }
+    impl_->readers[i] = subscriber->create_datareader_with_profile(impl_->topics[i],
+                                                                   impl_->reader_profile, l.get());
     if (impl_->readers[i] == nullptr)
       throw std::runtime_error("profile lacks '" + impl_->reader_profile + "'");
     impl_->reader_durability[i] = impl_->readers[i]->get_qos().durability().kind;
     impl_->reads[i] = true;
     impl_->listeners.push_back(std::move(l));
   }
+}
+
+void DdsTransport::ReadOnlyFrom(sim::Topic t, const std::vector<std::string>& names) {
+  impl_->reader_partitions[static_cast<int>(t)] = names;
 }
 
 void DdsTransport::Publish(const sim::Envelope& e) {

@@ -113,6 +113,11 @@ class DdsTransport {
   /// Profile of the lock-step readers created next ("vigil_reader"; the logger's is
   /// "vigil_logger_reader": transient-local, so a respawned logger gets what it missed).
   void SetReaderProfile(const std::string& profile);
+  /// The reader of `t` created next takes only the partitions `names` (the other writers of a
+  /// topic this participant also writes), instead of every partition: Fast DDS 2.9 delivers a
+  /// participant's own samples back to its matching reader, which vigil drops (an agent's own
+  /// AgentState was ~10 % of its CPU, docs/runtime.md).
+  void ReadOnlyFrom(sim::Topic t, const std::vector<std::string>& names);
   /// Writers for `pubs`, readers for `subs` (Clock and StepDone included as the role needs).
   void CreateEndpoints(const std::vector<sim::Topic>& pubs, const std::vector<sim::Topic>& subs);
   void Publish(const sim::Envelope& e);
