@@ -17,6 +17,7 @@
 #include "services/dds/dds_transport.h"
 #include "services/dds/endpoints.h"
 #include "services/dds/join_handshake.h"
+#include "services/dds/step_inbox.h"
 #include "services/dds/world_members.h"
 #include "services/io/input_error.h"
 #include "services/io/json_message.h"
@@ -83,120 +84,6 @@ std::string UnmatchedEndpoints(const DdsTransport& tr, const Received& rx, const
     }
   }
   return missing;
-}
-
-using Accept = std::function<bool(const sim::Envelope&)>;
-
-// Samples of `step` this process reads and keeps: from an accepted writer, not dropped by the
-// Clock of the step after (`next_clock`, null in free-running mode).
-bool Keep(const sim::Envelope& e, const sim::ProcessHost& host, const sim::Clock* next_clock,
-          const Accept& accept) {
-  return host.Subscribes(e.topic()) && accept(e) &&
-         (next_clock == nullptr || !sim::DroppedBy(*next_clock, e));
-}
-
-// Kept samples of `step` per topic short of what `clock` (the Clock of step + 1) announces, as
-// text; empty when all are in.
-std::string ShortOf(Received& rx, std::uint64_t step, const sim::ProcessHost& host,
-                    const sim::Clock& clock, const Accept& accept) {
-  sim::TopicCounts have{};
-  const auto it = rx.by_step.find(step);
-  if (it != rx.by_step.end())
-    for (const auto& e : it->second)
-      if (Keep(e, host, &clock, accept)) ++have[static_cast<int>(e.topic())];
-  std::string short_of;
-  for (int t = 0; t < sim::kTopicCount; ++t)
-    if (host.Subscribes(static_cast<sim::Topic>(t)) && have[t] < clock.expected[t])
-      short_of += std::string(" ") + sim::TopicName(static_cast<sim::Topic>(t)) + " " +
-                  std::to_string(have[t]) + "/" + std::to_string(clock.expected[t]);
-  return short_of;
-}
-
-// How long a reader waits for samples still missing once a loss was announced on vigil/Control.
-// A live writer repairs a dropped sample within a heartbeat period or two (100 ms); a writer that
-// died after its StepDone cannot, and its readers would otherwise wait runtime.step_timeout, miss
-// their own StepDones and be dropped in turn.
-constexpr double kShortAfterLoss = 1.0;
-
-// Waits until the samples of `step` that `clock` (the Clock of step + 1) announces are in. A
-// loss announced since the store held `notes_before` notes cuts the wait after kShortAfterLoss:
-// the reader goes on without the dead writer's undelivered samples (docs/runtime.md, "The loss
-// rule"). Returns what was still missing ("" when complete); `timed_out` says the wait ran out.
-std::string WaitForStep(DdsTransport& tr, std::uint64_t step, const sim::ProcessHost& host,
-                        const sim::Clock& clock, const Accept& accept, double timeout,
-                        std::size_t notes_before, bool* timed_out) {
-  const auto start = SteadyClock::now();
-  std::string short_of;
-  bool cut = false;
-  const bool complete = tr.Wait(
-      [&](Received& rx) {
-        short_of = ShortOf(rx, step, host, clock, accept);
-        cut = !short_of.empty() && rx.notes.size() > notes_before &&
-              SecondsSince(start) >= kShortAfterLoss;
-        return short_of.empty() || cut;
-      },
-      timeout, &g_stop);
-  *timed_out = !complete;
-  if (cut)
-    spdlog::warn("step {}: going on without samples of a lost participant:{}", step, short_of);
-  return short_of;
-}
-
-// Takes the kept samples of every step up to `step` out of the store, in consumption order, and
-// marks older samples stale.
-std::vector<sim::Envelope> TakeUpTo(Received& rx, std::uint64_t step, const sim::ProcessHost& host,
-                                    const sim::Clock* next_clock, const Accept& accept) {
-  std::vector<sim::Envelope> inbox;
-  while (!rx.by_step.empty() && rx.by_step.begin()->first <= step) {
-    for (auto& e : rx.by_step.begin()->second)
-      if (Keep(e, host, rx.by_step.begin()->first == step ? next_clock : nullptr, accept))
-        inbox.push_back(std::move(e));
-    rx.by_step.erase(rx.by_step.begin());
-  }
-  rx.floor = std::max(rx.floor, step + 1);
-  std::stable_sort(inbox.begin(), inbox.end(), [](const sim::Envelope& a, const sim::Envelope& b) {
-    return a.step != b.step ? a.step < b.step : sim::ConsumeOrder(a, b);
-  });
-  return inbox;
-}
-
-void PublishAll(DdsTransport& tr, const sim::ProcessHost& host,
-                const std::vector<sim::Envelope>& out) {
-  for (const auto& e : out) {
-    tr.Publish(e);
-    if (host.Subscribes(e.topic())) tr.Loopback(e);
-  }
-}
-
-sim::StepContext ContextOf(const sim::Clock& clock, const sim::MissionSpec& spec) {
-  sim::StepContext ctx{clock.step, clock.time, spec.runtime.step, clock.final, clock.end_reason};
-  ctx.dropped = clock.dropped;
-  ctx.joined = clock.joined;
-  ctx.resume = clock.resume;
-  return ctx;
-}
-
-// A member's step: its outputs, then its StepDone. Writers publish synchronously: write() has
-// handed a sample to every matched reader's transport before it returns, so a member whose
-// StepDone reached the world has delivered its samples of the step (docs/runtime.md, "The loss
-// rule").
-void MemberStep(DdsTransport& tr, sim::ProcessHost& host, const sim::StepContext& ctx,
-                const std::vector<sim::Envelope>& inbox) {
-  auto out = host.Step(ctx, inbox);
-  sim::Envelope done = out.back();
-  out.pop_back();
-  PublishAll(tr, host, out);
-  PublishAll(tr, host, {done});
-}
-
-// The accepted Clock of `step` in the store, or null.
-const sim::Clock* ClockOf(const Received& rx, std::uint64_t step, const Accept& accept) {
-  const auto it = rx.by_step.find(step);
-  if (it == rx.by_step.end()) return nullptr;
-  for (const auto& e : it->second)
-    if (const auto* c = std::get_if<sim::Clock>(&e.payload); c && c->step == step && accept(e))
-      return c;
-  return nullptr;
 }
 
 // Logs "error: ..." (the process log names the participant) and returns the exit code.
@@ -391,7 +278,7 @@ int RunWorld(const ProcessOptions& o, std::unique_ptr<DdsTransport>* holder) {
       if (!free_running) {
         bool timed_out = false;
         WaitForStep(*tr, clock.step - 1, host, clock, accept, spec.runtime.step_timeout,
-                    notes_at_take, &timed_out);
+                    notes_at_take, &timed_out, &g_stop);
       }
       tr->With([&](Received& rx) {
         inbox = TakeUpTo(rx, clock.step - 1, host, free_running ? nullptr : &clock, accept);
@@ -784,9 +671,10 @@ int RunMember(sim::Role role, const std::vector<std::uint32_t>& ids, const Proce
     if (consume) {
       bool timed_out = false;
       const std::string short_of =
-          clock.free_running ? ""
-                             : WaitForStep(*tr, next - 1, host, clock, accept,
-                                           spec.runtime.step_timeout, notes_at_take, &timed_out);
+          clock.free_running
+              ? ""
+              : WaitForStep(*tr, next - 1, host, clock, accept, spec.runtime.step_timeout,
+                            notes_at_take, &timed_out, &g_stop);
       if (g_stop) return 130;
       if (timed_out)
         return Fail("samples of step " + std::to_string(next - 1) + " missing after " +

@@ -3,6 +3,7 @@
 #include "services/dds/dds_transport.h"
 #include "services/dds/endpoints.h"
 #include "services/dds/protocol_check.h"
+#include "services/dds/sample_store.h"
 
 #include <algorithm>
 #include <array>
@@ -44,18 +45,11 @@ namespace vigil::ddsbus {
 namespace fdds = eprosima::fastdds::dds;
 using RC = eprosima::fastrtps::types::ReturnCode_t;
 
-struct DdsTransport::Impl {
-  // Lock order: Fast DDS calls listeners with its reader/writer mutex held, and the listeners take
-  // `mu`. So nothing may call into Fast DDS while holding `mu` (a status getter under `mu` once
-  // deadlocked a logger at start-up): matched counts are kept here, written by the listeners.
-  std::mutex mu;
-  std::condition_variable cv;
-  Received rx;
-  /// The predicate of the Wait in progress (null when none), evaluated by the listeners after
-  /// each stored sample, and whether it held: the waiting thread is woken only then.
-  const std::function<bool(Received&)>* waiter = nullptr;
-  bool waiter_ready = false;
-  ListenerSteps<Received> steps;  ///< the steps offered by the Wait in progress
+// The store, its lock and the Wait in progress are SampleStore's (sample_store.h). Lock order:
+// Fast DDS calls listeners with its reader/writer mutex held, and the listeners take `mu`. So
+// nothing may call into Fast DDS while holding `mu` (a status getter under `mu` once deadlocked a
+// logger at start-up): matched counts are kept here, written by the listeners.
+struct DdsTransport::Impl : SampleStore {
   std::array<std::atomic<int>, sim::kTopicCount> matched_readers{};  ///< per topic, of our writer
   std::array<std::atomic<int>, sim::kTopicCount> matched_writers{};  ///< per topic, of our reader
   std::string self;
@@ -107,20 +101,6 @@ struct DdsTransport::Impl {
     if (rx.refused[reason]++ == 0)
       spdlog::warn("refused a sample {} (the first of its kind)", reason);
     return false;
-  }
-
-  /// After a sample was stored (under `lock`): takes the steps offered, then evaluates the
-  /// waiter. True when the waiting thread must be woken.
-  bool AfterStore(std::unique_lock<std::mutex>& lock) {
-    const auto taken = steps.taken();
-    // Another thread is running a step: it looks at the waiter when it is done.
-    if (!steps.TakeAll(lock, rx)) return false;
-    if (steps.failed()) return true;
-    if (waiter == nullptr) return true;
-    // A step taken changed the caller's state: what the waiter saw before no longer holds.
-    if (steps.taken() != taken) waiter_ready = false;
-    if (!waiter_ready) waiter_ready = (*waiter)(rx);
-    return waiter_ready;
   }
 
   void Push(sim::Envelope e, std::string origin, const std::string& writer) {
@@ -780,41 +760,7 @@ void DdsTransport::Flush(double seconds) {
 
 bool DdsTransport::Wait(const std::function<bool(Received&)>& ready, double seconds,
                         const std::atomic<bool>* stop, const StepOffer<Received>* offer) {
-  const auto span = std::chrono::duration<double>(seconds);
-  auto deadline = std::chrono::steady_clock::now() + span;
-  std::unique_lock<std::mutex> lock(impl_->mu);
-  Impl& impl = *impl_;
-  // The listeners evaluate `ready` (and the offer) only while this thread sleeps in wait_for (it
-  // holds the lock otherwise) and no step runs, so no two threads run them at once; a true
-  // result is not evaluated again unless a step was taken since.
-  const auto done = [&](bool result) {
-    impl.waiter = nullptr;
-    impl.waiter_ready = false;
-    impl.steps.Install(nullptr);
-    return result;
-  };
-  impl.steps.Install(offer);
-  std::uint64_t taken = impl.steps.taken();
-  for (;;) {
-    // While a listener runs a step, the caller's state is that thread's: wait until it is done.
-    if (!impl.steps.busy()) {
-      impl.steps.TakeAll(lock, impl.rx);  // a step that arrived before this thread waited
-      if (const auto error = impl.steps.TakeError()) {
-        done(false);
-        std::rethrow_exception(error);
-      }
-      if (impl.steps.taken() != taken) {
-        taken = impl.steps.taken();
-        impl.waiter_ready = false;
-        deadline = std::chrono::steady_clock::now() + span;
-      }
-      if (impl.waiter_ready || ready(impl.rx)) return done(true);
-      if ((stop != nullptr && *stop) || std::chrono::steady_clock::now() >= deadline)
-        return done(false);
-    }
-    impl.waiter = &ready;
-    impl.cv.wait_for(lock, std::chrono::milliseconds(20));
-  }
+  return impl_->Wait(ready, seconds, stop, offer);
 }
 
 bool DdsTransport::Leave(std::unique_ptr<DdsTransport> transport, double seconds) {
