@@ -228,10 +228,12 @@ Clock Lockstep::OpenStep(std::optional<EndReason> end) {
   return c;
 }
 
-std::vector<std::string> Lockstep::CrashesNow() const {
+std::vector<std::string> Lockstep::CrashesNow() const { return CrashesAt(step_); }
+
+std::vector<std::string> Lockstep::CrashesAt(std::uint64_t step) const {
   std::vector<std::string> v;
   for (const auto& f : spec_.runtime.faults)
-    if (f.step == step_ && f.kind == FaultKind::kCrash) v.push_back(f.participant);
+    if (f.step == step && f.kind == FaultKind::kCrash) v.push_back(f.participant);
   return v;
 }
 

@@ -96,6 +96,9 @@ class Lockstep {
   /// Crashes the schedule puts at the open step (the in-process runner applies them itself; the
   /// DDS world drops these members whatever their StepDone says).
   std::vector<std::string> CrashesNow() const;
+  /// Crashes the schedule puts at `step` (the DDS world takes no step boundary in a listener
+  /// thread before one: services/dds/listener_steps.h).
+  std::vector<std::string> CrashesAt(std::uint64_t step) const;
 
   /// The world's own samples of the open step (all kept).
   void AddWorldOutputs(const std::vector<Envelope>& out);

@@ -246,10 +246,7 @@ int RunWorld(const ProcessOptions& o, std::unique_ptr<DdsTransport>* holder) {
   const StepOffer<Received> steady = [&](Received& rx) -> std::function<void()> {
     if (handed || g_stop || k + 1 > last || members.Absorb(rx, k) || !sched.Complete() ||
         !sched.JoinsDue().empty() || !sched.JoinRequests().empty() ||
-        std::any_of(spec.runtime.faults.begin(), spec.runtime.faults.end(),
-                    [&](const sim::FaultSpec& f) {
-                      return f.step == k + 1 && f.kind == sim::FaultKind::kCrash;
-                    }))
+        !sched.CrashesAt(k + 1).empty())
       return {};
     return [&] {
       const sim::Clock clock = sched.OpenStep(std::nullopt);
