@@ -40,9 +40,6 @@ namespace {
 const std::atomic<bool>& g_stop = *ScopedInterrupt::flag();
 
 using SteadyClock = std::chrono::steady_clock;
-double SecondsSince(SteadyClock::time_point t) {
-  return std::chrono::duration<double>(SteadyClock::now() - t).count();
-}
 
 bool Has(const std::vector<sim::Topic>& v, sim::Topic t) {
   return std::find(v.begin(), v.end(), t) != v.end();

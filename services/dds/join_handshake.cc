@@ -7,6 +7,7 @@
 #include <spdlog/spdlog.h>
 
 #include "core/common/field_error.h"
+#include "services/dds/step_inbox.h"
 
 namespace vigil::ddsbus {
 
@@ -131,10 +132,6 @@ std::string Listed(const std::vector<std::string>& v) {
   std::string s;
   for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
   return s;
-}
-
-double SecondsSince(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
 }  // namespace

@@ -7,15 +7,6 @@
 
 namespace vigil::ddsbus {
 
-namespace {
-
-using SteadyClock = std::chrono::steady_clock;
-double SecondsSince(SteadyClock::time_point t) {
-  return std::chrono::duration<double>(SteadyClock::now() - t).count();
-}
-
-}  // namespace
-
 bool Keep(const sim::Envelope& e, const sim::ProcessHost& host, const sim::Clock* next_clock,
           const Accept& accept) {
   return host.Subscribes(e.topic()) && accept(e) &&
@@ -40,7 +31,7 @@ std::string ShortOf(Received& rx, std::uint64_t step, const sim::ProcessHost& ho
 std::string WaitForStep(DdsTransport& tr, std::uint64_t step, const sim::ProcessHost& host,
                         const sim::Clock& clock, const Accept& accept, double timeout,
                         std::size_t notes_before, bool* timed_out, const std::atomic<bool>* stop) {
-  const auto start = SteadyClock::now();
+  const auto start = std::chrono::steady_clock::now();
   std::string short_of;
   bool cut = false;
   const bool complete = tr.Wait(

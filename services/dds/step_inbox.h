@@ -6,6 +6,7 @@
 /// "Lock-step" and "The loss rule").
 
 #include <atomic>
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -24,6 +25,11 @@ namespace vigil::ddsbus {
 /// Whether a sample comes from a writer this process accepts (the world: the identity it admitted
 /// the member with; a member: the world of its run).
 using Accept = std::function<bool(const sim::Envelope&)>;
+
+/// Seconds of the steady clock since `t` (the lock-step's waits and timeouts).
+inline double SecondsSince(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
 
 /// How long a reader waits for samples still missing once a loss was announced on vigil/Control.
 /// A live writer repairs a dropped sample within a heartbeat period or two (100 ms); a writer that
